@@ -16,8 +16,9 @@ from reportgen import __version__
 from reportgen.errors import Problem, StudyError
 from reportgen.figures import FigurePlan, plan_figures, render_figure
 from reportgen.io import csv_bytes, json_bytes, xlsx_bytes
+from reportgen.io.outdir import check_replaceable, write_atomically
 from reportgen.markup import MarkupError
-from reportgen.render import render_html, render_markdown, template_dirs, theory_dir, write_atomically
+from reportgen.render import render_html, render_markdown, template_dirs, theory_dir
 from reportgen.report import build_view
 from reportgen.results import RunResult
 from reportgen.runner import SerialExecutor, compute_all, group_by_case
@@ -116,6 +117,21 @@ def _summary_rows(results: list[RunResult]) -> list[list[Any]]:
     return rows
 
 
+def _file_names(value: Any) -> list[str]:
+    if isinstance(value, dict):
+        found = [v for k, v in value.items() if k in ("file", "record") and isinstance(v, str)]
+        return found + [name for v in value.values() for name in _file_names(v)]
+    if isinstance(value, list):
+        return [name for v in value for name in _file_names(v)]
+    return []
+
+
+def data_files(loaded: LoadedStudy) -> set[Path]:
+    """Every data file the study's runs name, resolved against the study's folder."""
+    names = {name for run in loaded.runs for name in _file_names(run.case.model_dump())}
+    return {loaded.base_dir / name for name in names}
+
+
 def build(
     study_path: str | Path,
     out: str | Path | None = None,
@@ -128,6 +144,7 @@ def build(
     loaded = load_study(study_path)
     study = loaded.study
     out_dir = Path(out) if out is not None else Path("build") / Path(study_path).stem
+    check_replaceable(out_dir, [loaded.source.path, *data_files(loaded)])
     # forkserver: workers start from a clean process, not from a fork of one that already runs threads
     # (BLAS, numba), which fork does not carry safely
     executor: Executor = (
@@ -185,7 +202,7 @@ def build(
         files["results.xlsx"] = xlsx_bytes(_summary_rows(results), [(r.run_id, r.columns) for r in results])
     if "json" in data:
         files["results.json"] = json_bytes(_results_document(loaded, results, plans))
-    write_atomically(out_dir, files)
+    write_atomically(out_dir, files, __version__)
     failed = tuple(
         f"{r.run_id}: {c.quantity} at {c.at:g} is {c.computed:.6g}, expected {c.expected:.6g} "
         f"± {c.tolerance:.2g} ({c.source})"

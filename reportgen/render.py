@@ -1,4 +1,4 @@
-"""Jinja2 rendering of the report, and the all-or-nothing write of the output folder.
+"""Jinja2 rendering of the report.
 
 HTML templates are autoescaped (anything a study puts into the page shows as text);
 the Markdown environment escapes plain text for Markdown. Fragments already rendered
@@ -7,9 +7,6 @@ from the study's Markdown are marked safe by :mod:`reportgen.report` and pass th
 
 from __future__ import annotations
 
-import os
-import shutil
-from collections.abc import Mapping
 from pathlib import Path
 
 import jinja2
@@ -78,32 +75,3 @@ def render_markdown(view: ReportView, dirs: list[Path]) -> str:
     env.filters["raw"] = SafeHtml
     env.filters["cell"] = lambda v: SafeHtml(escape_markdown(v).replace("\n", " "))
     return env.get_template("markdown/report.md.j2").render(report=view)
-
-
-def write_atomically(out: Path, files: Mapping[str, bytes]) -> None:
-    """Write ``files`` (relative path -> bytes) as the folder ``out``, all or nothing.
-
-    Everything is written to a sibling temporary folder first, which replaces ``out`` only
-    once complete: a failure leaves an earlier ``out`` exactly as it was.
-    """
-    out = out.resolve()
-    if out.exists() and not out.is_dir():
-        raise OSError(f"{out} exists and is not a folder")
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.parent / f".{out.name}.tmp-{os.getpid()}"
-    old = out.parent / f".{out.name}.old-{os.getpid()}"
-    shutil.rmtree(tmp, ignore_errors=True)
-    try:
-        for rel, data in sorted(files.items()):
-            target = tmp / rel
-            target.parent.mkdir(parents=True, exist_ok=True)
-            target.write_bytes(data)
-        if out.exists():
-            out.rename(old)
-        tmp.rename(out)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        if old.exists() and not out.exists():
-            old.rename(out)
-        raise
-    shutil.rmtree(old, ignore_errors=True)

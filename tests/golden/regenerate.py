@@ -1,12 +1,13 @@
 """Regenerate the golden output of tests/golden/small.yaml (run `make golden`).
 
-The golden files are every text file of the build (index.html, report.md, the CSV files and
-results.json without its library versions); figures are compared by name only, since their
-pixels depend on the installed matplotlib and FreeType.
+The golden files are every text file of the build (index.html, report.md, the CSV files,
+results.json without its library versions, the manifest's file names without hashes); figures are
+compared by name only, since their pixels depend on the installed matplotlib and FreeType.
 """
 
 from __future__ import annotations
 
+import json
 import shutil
 import sys
 import tempfile
@@ -16,20 +17,21 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent.parent))
 
 from reportgen.build import build  # noqa: E402
+from reportgen.io.outdir import MANIFEST  # noqa: E402
 
 GOLDEN = HERE / "small"
 TEXT_SUFFIXES = {".html", ".md", ".csv", ".json"}
 
 
 def normalised(path: Path) -> bytes:
-    """File content as compared: results.json without the versions block."""
+    """File content as compared: results.json without the versions block, the manifest's names only."""
     data = path.read_bytes()
     if path.name == "results.json":
-        import json
-
         doc = json.loads(data)
         doc.pop("versions", None)
         data = (json.dumps(doc, indent=2, ensure_ascii=False) + "\n").encode("utf-8")
+    elif path.name == MANIFEST:
+        data = ("\n".join(sorted(json.loads(data)["files"])) + "\n").encode("utf-8")
     return data
 
 
