@@ -22,7 +22,7 @@ from _timing import best_of, report
 
 from reportgen.dynamics import response_spectrum
 from reportgen.dynamics.discrete import foh_discretize, oscillator_state_matrices
-from reportgen.loads import read_at2
+from reportgen.inputs import read_at2
 
 RECORD = Path(__file__).resolve().parent.parent / "configs" / "data" / "NIS090.AT2"
 PERIODS = np.linspace(0.02, 5.0, 200)

@@ -24,10 +24,10 @@ from pathlib import Path
 import numpy as np
 from _timing import best_of
 
-from reportgen.assembly import system_matrices
 from reportgen.dynamics import LinearSystem, linear_response
 from reportgen.dynamics.response import _state_space_route
-from reportgen.loads import read_at2
+from reportgen.inputs import read_at2
+from reportgen.model import system_model
 from reportgen.study.systems import ShearBuildingSystem
 
 RECORD = Path(__file__).resolve().parent.parent / "configs" / "data" / "NIS090.AT2"
@@ -40,7 +40,7 @@ def building(n: int):
         stiffnesses=list(np.linspace(2.0e9, 1.0e9, n)),
         damping={"type": "modal", "zeta": 0.05},
     )
-    return system_matrices(system)
+    return system_model(system)
 
 
 def main() -> None:

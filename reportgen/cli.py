@@ -1,4 +1,4 @@
-"""The ``reportgen`` command line (DESIGN A.1).
+"""The ``reportgen`` command line.
 
 Exit status: 0 success; 1 the study is invalid or a case cannot be computed (one message
 on stderr, no traceback); 2 wrong usage (argparse).

@@ -45,3 +45,14 @@ class StudyError(Exception):
         lines = [f"error: {len(self.problems)} problems:"]
         lines += [f"  {p}" for p in self.problems]
         return "\n".join(lines)
+
+
+class CaseError(ValueError):
+    """A case that cannot be computed; ``path`` is the key path inside the case.
+
+    The runner locates it in the study file (``chapters[i].cases[j].<path>``).
+    """
+
+    def __init__(self, path: tuple[str | int, ...], message: str):
+        super().__init__(message)
+        self.path = path

@@ -10,20 +10,16 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterable
 from concurrent.futures import Executor, Future
-from pathlib import Path
 from typing import Any, TypeVar
 
 import numpy as np
 
-from reportgen.assembly import CaseError
-from reportgen.checks import evaluate_checks
-from reportgen.compute import COMPUTE
-from reportgen.errors import Problem, StudyError
-from reportgen.loads import DataFileError
-from reportgen.results import RunResult
+from reportgen.analyses import ANALYSES, RunResult, evaluate_checks
+from reportgen.errors import CaseError, Problem, StudyError
 from reportgen.study import LoadedStudy, Run, Study
 
 T = TypeVar("T")
+Failure = tuple[tuple[Any, ...], str]
 
 
 class SerialExecutor(Executor):
@@ -38,17 +34,33 @@ class SerialExecutor(Executor):
         return future
 
 
-def compute_run(run: Run, study: Study, base_dir: Path) -> RunResult | tuple[tuple[Any, ...], str]:
+def compute_run(run: Run, study: Study) -> RunResult | Failure:
     """Compute one run; a case that cannot be computed returns ``(path in case, message)``."""
+    analysis = ANALYSES[run.case.analysis]
     try:
         with np.errstate(over="ignore", under="ignore"):
-            result = COMPUTE[run.case.analysis](run, study, base_dir)
+            result = analysis.solve(run, analysis.prepare(run, study))
         result.checks = evaluate_checks(run.base.checks, result, run.index)
         return result
     except CaseError as exc:
         return exc.path, str(exc)
-    except DataFileError as exc:
-        return ("loading",), str(exc)
+
+
+def prepare_run(run: Run, study: Study) -> Failure | None:
+    """Everything short of solving (system, loads, data files); the failure, if any."""
+    try:
+        ANALYSES[run.case.analysis].prepare(run, study)
+    except CaseError as exc:
+        return exc.path, str(exc)
+    return None
+
+
+def _problem(loaded: LoadedStudy, run: Run, failure: Failure) -> Problem:
+    path, message = failure
+    where = ("chapters", run.chapter - 1, "cases", run.case_index, *path)
+    if run.params:
+        message = f"{message} (run {run.id}: " + ", ".join(f"{k} = {v!r}" for k, v in run.params.items()) + ")"
+    return loaded.source.problem(where, message)
 
 
 def compute_all(
@@ -57,7 +69,7 @@ def compute_all(
     progress: Callable[[int, int], None] | None = None,
 ) -> list[RunResult]:
     """Every run's result, in report order; raise :class:`StudyError` naming each failed run."""
-    futures = [executor.submit(compute_run, run, loaded.study, loaded.base_dir) for run in loaded.runs]
+    futures = [executor.submit(compute_run, run, loaded.study) for run in loaded.runs]
     results: list[RunResult] = []
     problems: list[Problem] = []
     for done, (run, future) in enumerate(zip(loaded.runs, futures, strict=True), start=1):
@@ -65,16 +77,23 @@ def compute_all(
         if isinstance(outcome, RunResult):
             results.append(outcome)
         else:
-            path, message = outcome
-            where = ("chapters", run.chapter - 1, "cases", run.case_index) + tuple(path)
-            if run.params:
-                message = f"{message} (run {run.id}: " + ", ".join(f"{k} = {v!r}" for k, v in run.params.items()) + ")"
-            problems.append(loaded.source.problem(where, message))
+            problems.append(_problem(loaded, run, outcome))
         if progress is not None:
             progress(done, len(futures))
     if problems:
         raise StudyError(problems)
     return results
+
+
+def check_all(loaded: LoadedStudy) -> None:
+    """Prepare every run without solving (``reportgen validate``); raise :class:`StudyError` listing failures."""
+    problems = []
+    for run in loaded.runs:
+        failure = prepare_run(run, loaded.study)
+        if failure is not None:
+            problems.append(_problem(loaded, run, failure))
+    if problems:
+        raise StudyError(problems)
 
 
 def group_by_case(results: Iterable[RunResult]) -> dict[str, list[RunResult]]:

@@ -172,3 +172,20 @@ def test_python_dash_m_entry_point(tmp_path):
 
     proc = subprocess.run([sys.executable, "-m", "reportgen", "validate", str(SMALL)], capture_output=True, text=True)
     assert proc.returncode == 0 and "valid" in proc.stdout
+
+
+def test_validate_and_build_read_a_table_alike(tmp_path, capsys):
+    # a 2-DoF chain's table needs a time column and one force column per DoF: validate must say so as build does
+    (tmp_path / "f.csv").write_text("t,p\n0,0\n1,1\n2,0\n")
+    study = tmp_path / "s.yaml"
+    study.write_text(
+        "title: T\nchapters:\n  - title: C\n    cases:\n      - id: a\n        title: A\n"
+        "        system: {type: chain, masses: [1, 1], springs: [1, 1, 1]}\n"
+        "        loading: {type: table, file: f.csv}\n        time: {end: 2, dt: 0.5}\n"
+    )
+    assert main(["validate", str(study)]) == 1
+    from_validate = capsys.readouterr().err
+    assert main(["build", str(study), "-o", str(tmp_path / "out"), "--quiet"]) == 1
+    from_build = capsys.readouterr().err
+    assert from_validate == from_build
+    assert "chapters[0].cases[0].loading.file" in from_build and "column 3" in from_build

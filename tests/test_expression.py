@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from reportgen.expression import ExpressionError, parse_expression
+from reportgen.inputs.expression import ExpressionError, parse_expression
 
 T = np.linspace(0.0, 2.0, 21)
 

@@ -4,7 +4,6 @@ import numpy as np
 import pytest
 from conftest import ivp_reference
 
-from reportgen.assembly import system_matrices
 from reportgen.dynamics import (
     Harmonic,
     Step,
@@ -15,6 +14,7 @@ from reportgen.dynamics import (
     rayleigh_coefficients,
     rayleigh_zeta,
 )
+from reportgen.model import system_model
 from reportgen.study.systems import ChainSystem, ShearBuildingSystem
 
 
@@ -39,17 +39,17 @@ def test_mode_shapes_are_mass_orthonormal(n):
 
 def test_two_dof_frequencies_in_closed_form():
     # m1 = m2 = m, k1 = k2 = k3 = k between walls: omega² = k/m and 3k/m (Chopra example 10.x)
-    sm = system_matrices(ChainSystem(type="chain", masses=[2.0, 2.0], springs=[50.0, 50.0, 50.0]))
+    sm = system_model(ChainSystem(type="chain", masses=[2.0, 2.0], springs=[50.0, 50.0, 50.0]))
     assert sm.modes.omega == pytest.approx([np.sqrt(25.0), np.sqrt(75.0)], rel=1e-12)
     # general two-mass chain: omega² roots of m1 m2 w⁴ - (m1(k2+k3) + m2(k1+k2)) w² + k1k2+k2k3+k1k3 = 0
     m1, m2, k1, k2, k3 = 1.0, 2.0, 100.0, 60.0, 30.0
-    sm = system_matrices(ChainSystem(type="chain", masses=[m1, m2], springs=[k1, k2, k3]))
+    sm = system_model(ChainSystem(type="chain", masses=[m1, m2], springs=[k1, k2, k3]))
     roots = np.sort(np.roots([m1 * m2, -(m1 * (k2 + k3) + m2 * (k1 + k2)), k1 * k2 + k2 * k3 + k1 * k3]))
     assert sm.modes.omega**2 == pytest.approx(roots, rel=1e-12)
 
 
 def test_free_free_chain_has_a_rigid_body_mode():
-    sm = system_matrices(ChainSystem(type="chain", masses=[1.0, 1.0], springs=[0.0, 10.0, 0.0]))
+    sm = system_model(ChainSystem(type="chain", masses=[1.0, 1.0], springs=[0.0, 10.0, 0.0]))
     assert sm.modes.omega[0] == 0.0
     assert np.isinf(sm.modes.period[0])
     assert sm.modes.omega[1] == pytest.approx(np.sqrt(20.0))
@@ -57,7 +57,7 @@ def test_free_free_chain_has_a_rigid_body_mode():
 
 def test_shear_building_stiffness():
     # storey k_j joins floor j-1 and j: K = [[k1+k2, -k2, 0], [-k2, k2+k3, -k3], [0, -k3, k3]]
-    sm = system_matrices(ShearBuildingSystem(type="shear_building", masses=[1, 1, 1], stiffnesses=[3, 2, 1]))
+    sm = system_model(ShearBuildingSystem(type="shear_building", masses=[1, 1, 1], stiffnesses=[3, 2, 1]))
     assert np.array_equal(sm.K, [[5, -2, 0], [-2, 3, -1], [0, -1, 1]])
 
 

@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from reportgen.cli import main
-from reportgen.io.outdir import MANIFEST, clean_leftovers
+from reportgen.output.outdir import MANIFEST, clean_leftovers
 
 SMALL = Path(__file__).resolve().parent / "golden" / "small.yaml"
 

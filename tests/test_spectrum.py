@@ -7,7 +7,7 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from reportgen.dynamics import frequency_response, response_spectrum, shock_spectrum
-from reportgen.loads import read_at2
+from reportgen.inputs import read_at2
 
 G = 9.80665
 RECORD = read_at2(Path(__file__).parent / "data" / "NIS090.AT2")

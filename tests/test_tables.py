@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from openpyxl import Workbook
 
-from reportgen.loads import DataFileError, read_at2, read_table
+from reportgen.inputs import DataFileError, read_at2, read_table
 
 DATA = Path(__file__).parent / "data"
 

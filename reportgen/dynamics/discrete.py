@@ -5,7 +5,7 @@ central difference) is, for a linear system, a recurrence on a state ``z``
 
     z[k+1] = Phi z[k] + Gamma0 w[k] + Gamma1 w[k+1]
 
-with ``w`` the sampled input. It never runs as a Python loop over time steps:
+with ``w`` the sampled input. The recurrences are run as:
 
 * two states (one oscillator, one mode): stacks of such recurrences are stepped in compiled
   code (numba), rows in parallel (:func:`run_two_state_many`);

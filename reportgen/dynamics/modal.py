@@ -56,11 +56,6 @@ class ModalResult:
             return np.where(self.omega > 0, 2.0 * np.pi / np.where(self.omega > 0, self.omega, 1.0), np.inf)
 
     @property
-    def rigid_body(self) -> np.ndarray:
-        """True for each rigid-body (zero-frequency) mode."""
-        return self.omega == 0.0
-
-    @property
     def cumulative_mass_share(self) -> FloatArray:
         """Cumulative effective mass over total mass [-]."""
         return np.cumsum(self.effective_mass) / self.total_mass

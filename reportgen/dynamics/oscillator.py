@@ -57,21 +57,23 @@ class Oscillator:
         """``alpha**2 - omega**2`` [1/s²]: negative under-damped, zero critical, positive over."""
         return (self.alpha - self.omega) * (self.alpha + self.omega)
 
-    @property
-    def omega_d(self) -> float:
-        """Damped circular frequency [rad/s]; 0 when critically or over-damped."""
-        d = self.discriminant
-        return float(np.sqrt(-d)) if d < 0 else 0.0
 
-    @property
-    def regime(self) -> str:
-        """``undamped``, ``underdamped``, ``critical`` or ``overdamped``."""
-        d = self.discriminant
-        if self.alpha == 0.0:
-            return "undamped"
-        if d < 0:
-            return "underdamped"
-        return "critical" if d == 0 else "overdamped"
+def _unit_velocity(omega, alpha, d, regime: int, t) -> tuple[FloatArray, FloatArray]:
+    """``h`` and ``h'`` in one regime (``regime`` = sign of the discriminant ``d``); arguments broadcast."""
+    if regime < 0:
+        wd = np.sqrt(-d)
+        env = np.exp(-alpha * t)
+        # sin(wd t)/wd = t sinc(wd t / pi): stable as wd -> 0 (zeta -> 1 from below)
+        h = env * t * np.sinc(wd * t / np.pi)
+        return h, env * np.cos(wd * t) - alpha * h
+    if regime == 0:
+        env = np.exp(-alpha * t)
+        h = t * env
+        return h, env - alpha * h
+    beta = np.sqrt(d)
+    e1 = np.exp(-(omega**2) / (alpha + beta) * t)  # s1 = -alpha + beta, without cancellation
+    h = e1 * (-np.expm1(-2.0 * beta * t)) / (2.0 * beta)
+    return h, e1 + (-alpha - beta) * h
 
 
 def unit_velocity_response(osc: Oscillator, t: ArrayLike) -> tuple[FloatArray, FloatArray]:
@@ -88,27 +90,8 @@ def unit_velocity_response(osc: Oscillator, t: ArrayLike) -> tuple[FloatArray, F
     h : ndarray [s]
     hdot : ndarray [-]
     """
-    t = np.asarray(t, dtype=float)
-    a = osc.alpha
     d = osc.discriminant
-    if d < 0:
-        wd = np.sqrt(-d)
-        env = np.exp(-a * t)
-        # sin(wd t)/wd = t sinc(wd t / pi): stable as wd -> 0 (zeta -> 1 from below)
-        h = env * t * np.sinc(wd * t / np.pi)
-        hdot = env * np.cos(wd * t) - a * h
-    elif d == 0:
-        env = np.exp(-a * t)
-        h = t * env
-        hdot = env - a * h
-    else:
-        beta = np.sqrt(d)
-        s1 = -(osc.omega**2) / (a + beta)  # = -a + beta, without cancellation
-        s2 = -a - beta
-        e1 = np.exp(s1 * t)
-        h = e1 * (-np.expm1(-2.0 * beta * t)) / (2.0 * beta)
-        hdot = e1 + s2 * h
-    return h, hdot
+    return _unit_velocity(osc.omega, osc.alpha, d, int(np.sign(d)), np.asarray(t, dtype=float))
 
 
 def free_response(osc: Oscillator, t: ArrayLike, u0: float, v0: float) -> tuple[FloatArray, FloatArray]:
@@ -141,26 +124,11 @@ def free_response_many(
     u = np.empty_like(t)
     v = np.empty_like(t)
     d = (alpha - omega) * (alpha + omega)
-    for mask in (d < 0, d == 0, d > 0):
+    for regime, mask in ((-1, d < 0), (0, d == 0), (1, d > 0)):
         if not np.any(mask):
             continue
-        w, a, tt = omega[mask][:, None], alpha[mask][:, None], t[mask]
-        dd = d[mask][:, None]
-        if np.all(dd < 0):
-            wd = np.sqrt(-dd)
-            env = np.exp(-a * tt)
-            h = env * tt * np.sinc(wd * tt / np.pi)
-            hdot = env * np.cos(wd * tt) - a * h
-        elif np.all(dd == 0):
-            env = np.exp(-a * tt)
-            h = tt * env
-            hdot = env - a * h
-        else:
-            beta = np.sqrt(dd)
-            s1 = -(w**2) / (a + beta)
-            e1 = np.exp(s1 * tt)
-            h = e1 * (-np.expm1(-2.0 * beta * tt)) / (2.0 * beta)
-            hdot = e1 + (-a - beta) * h
+        w, a = omega[mask][:, None], alpha[mask][:, None]
+        h, hdot = _unit_velocity(w, a, d[mask][:, None], regime, t[mask])
         uu, vv = u0[mask][:, None], v0[mask][:, None]
         u[mask] = uu * (hdot + 2.0 * a * h) + vv * h
         v[mask] = -uu * w**2 * h + vv * hdot

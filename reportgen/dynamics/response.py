@@ -1,6 +1,6 @@
 """Time-history response of linear systems ``M u'' + C u' + K u = p(t) - M iota a_g(t)``.
 
-Routes (DESIGN part C):
+Routes:
 
 * classical damping (``Phi^T C Phi`` diagonal): modal superposition, each mode an
   oscillator solved by the chosen method, all modes stepped together in compiled code;
@@ -138,12 +138,14 @@ class LinearSystem:
     Parameters
     ----------
     M, K, C : ndarray (n, n) [mass], [force/length], [force s/length]
+    modes : ModalResult, optional
+        The undamped modes of ``(M, K)`` when already known.
     """
 
-    def __init__(self, M: FloatArray, K: FloatArray, C: FloatArray):
+    def __init__(self, M: FloatArray, K: FloatArray, C: FloatArray, modes: ModalResult | None = None):
         self.M, self.K, self.C = _as_matrix(M), _as_matrix(K), _as_matrix(C)
         check_system(self.M, self.K, self.C)
-        self.modes = modal_analysis(self.M, self.K)
+        self.modes = modal_analysis(self.M, self.K) if modes is None else modes
         self.alpha, self.coupling = modal_damping(self.modes, self.C)
         self._recurrences: dict[tuple[float, str, tuple[float, float]], Recurrence] = {}
 
@@ -200,6 +202,45 @@ class LinearSystem:
             u, v, a = _state_space_route(self.M, self.K, self.C, dt, p_full, ag, u0v, v0v, method, newmark)
             route = "state_space"
         return Response(t, u, v, a, ag, None, route)
+
+    def closed_form_response(
+        self,
+        t: FloatArray,
+        loads: Mapping[int, AnalyticLoad],
+        u0: FloatArray | None = None,
+        v0: FloatArray | None = None,
+    ) -> Response:
+        """Closed-form response to analytic loads ``{dof index (0-based): load}`` (classical damping only).
+
+        Each mode ``j`` carries the pieces of every load scaled by ``phi[dof, j]`` and is solved
+        in closed form (``reportgen.dynamics.closed_form``); ``u = Phi q``.
+        """
+        if not self.classical:
+            raise MethodError("the closed form needs classical damping (Phi^T C Phi diagonal)")
+        modes, alpha, M, C, K = self.modes, self.alpha, self.M, self.C, self.K
+        if np.any(modes.omega == 0.0):
+            raise MethodError("the closed form needs every natural frequency > 0 (this system has a rigid-body mode)")
+        t = np.asarray(t, dtype=float)
+        n = self.n
+        u0v, v0v = _vector(u0, n, "u0"), _vector(v0, n, "v0")
+        phi = modes.shapes
+        q0, qd0 = phi.T @ M @ u0v, phi.T @ M @ v0v
+        p = np.zeros((t.shape[0], n))
+        for dof, load in loads.items():
+            p[:, dof] = load.sample(t)
+        q = np.empty((t.shape[0], n))
+        qd = np.empty_like(q)
+        steady = None
+        for j in range(n):
+            pieces = [pc.scaled(phi[dof, j]) for dof, load in loads.items() for pc in load.pieces()]
+            res = closed_form_response(1.0, Oscillator(modes.omega[j], alpha[j]), pieces, t, q0[j], qd0[j])
+            q[:, j], qd[:, j] = res.u, res.v
+            if res.steady is not None:
+                steady = np.zeros_like(q) if steady is None else steady
+                steady[:, j] = res.steady
+        u, v = q @ phi.T, qd @ phi.T
+        a = (p - v @ C.T - u @ K.T) @ np.linalg.inv(M).T
+        return Response(t, u, v, a, None, None if steady is None else steady @ phi.T, "modal")
 
 
 def linear_response(
@@ -330,36 +371,6 @@ def closed_form_modal_response(
 ) -> Response:
     """Closed-form response to analytic loads ``{dof index (0-based): load}``, classical damping.
 
-    Each mode ``j`` carries the pieces of every load scaled by ``phi[dof, j]`` and is solved
-    in closed form (``reportgen.dynamics.closed_form``); ``u = Phi q``.
+    As :meth:`LinearSystem.closed_form_response` of ``LinearSystem(M, K, C)``.
     """
-    M, K, C = _as_matrix(M), _as_matrix(K), _as_matrix(C)
-    check_system(M, K, C)
-    t = np.asarray(t, dtype=float)
-    n = M.shape[0]
-    modes = modal_analysis(M, K)
-    alpha, coupling = modal_damping(modes, C)
-    if coupling > CLASSICAL_TOLERANCE:
-        raise MethodError("the closed form needs classical damping (Phi^T C Phi diagonal)")
-    if np.any(modes.omega == 0.0):
-        raise MethodError("the closed form needs every natural frequency > 0 (this system has a rigid-body mode)")
-    u0v, v0v = _vector(u0, n, "u0"), _vector(v0, n, "v0")
-    phi = modes.shapes
-    q0, qd0 = phi.T @ M @ u0v, phi.T @ M @ v0v
-    p = np.zeros((t.shape[0], n))
-    for dof, load in loads.items():
-        p[:, dof] = load.sample(t)
-    q = np.empty((t.shape[0], n))
-    qd = np.empty_like(q)
-    steady = None
-    for j in range(n):
-        pieces = [pc.scaled(phi[dof, j]) for dof, load in loads.items() for pc in load.pieces()]
-        res = closed_form_response(1.0, Oscillator(modes.omega[j], alpha[j]), pieces, t, q0[j], qd0[j])
-        q[:, j], qd[:, j] = res.u, res.v
-        if res.steady is not None:
-            steady = np.zeros_like(q) if steady is None else steady
-            steady[:, j] = res.steady
-    minv = np.linalg.inv(M)
-    u, v = q @ phi.T, qd @ phi.T
-    a = (p - v @ C.T - u @ K.T) @ minv.T
-    return Response(t, u, v, a, None, None if steady is None else steady @ phi.T, "modal")
+    return LinearSystem(M, K, C).closed_form_response(t, loads, u0, v0)

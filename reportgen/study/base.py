@@ -2,9 +2,10 @@
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Annotated
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field, ValidationInfo, WithJsonSchema, model_validator
 
 PositiveFloat = Annotated[float, Field(gt=0)]
 NonNegativeFloat = Annotated[float, Field(ge=0)]
@@ -13,6 +14,21 @@ Slug = Annotated[str, Field(pattern=r"^[a-z0-9]+(-[a-z0-9]+)*$", min_length=1, m
 #: the most samples one run may have, and the most samples times degrees of freedom
 MAX_SAMPLES = 2_000_000
 MAX_SAMPLE_DOFS = 20_000_000
+
+
+def _against_study_folder(value: Path, info: ValidationInfo) -> Path:
+    if str(value) in ("", "."):
+        raise ValueError("a file name is needed")
+    base = (info.context or {}).get("base_dir")
+    return value if value.is_absolute() or base is None else Path(base) / value
+
+
+DataFile = Annotated[
+    Path,
+    AfterValidator(_against_study_folder),
+    WithJsonSchema({"type": "string", "minLength": 1, "description": "path relative to the study file's folder"}),
+]
+"""A data file named in a study; resolved once, when the study is read, against the study file's folder."""
 
 
 class StudyModel(BaseModel):
@@ -27,7 +43,18 @@ class StudyModel(BaseModel):
     )
 
 
-class Range(StudyModel):
+class Span(StudyModel):
+    """Base of the ranges of a study: ``stop`` must exceed ``start`` (fields declared by each range)."""
+
+    @model_validator(mode="after")
+    def _ordered(self) -> Span:
+        start, stop = self.start, self.stop  # type: ignore[attr-defined]
+        if stop <= start:
+            raise ValueError(f"stop ({stop:g}) must be greater than start ({start:g})")
+        return self
+
+
+class Range(Span):
     """An evenly spaced range, ``count`` values from ``start`` to ``stop`` inclusive."""
 
     start: NonNegativeFloat
@@ -36,9 +63,3 @@ class Range(StudyModel):
     """Last value."""
     count: Annotated[int, Field(ge=2, le=100_000)]
     """Number of values (2 to 100000)."""
-
-    @model_validator(mode="after")
-    def _ordered(self) -> Range:
-        if self.stop <= self.start:
-            raise ValueError(f"stop ({self.stop:g}) must be greater than start ({self.start:g})")
-        return self

@@ -1,4 +1,4 @@
-"""Cases (one per ``analysis``) of the study file (DESIGN A.2)."""
+"""Cases (one per ``analysis``) of the study file."""
 
 from __future__ import annotations
 
@@ -7,7 +7,7 @@ from typing import Annotated, Any, ClassVar, Literal
 
 from pydantic import Discriminator, Field, Tag, model_validator
 
-from reportgen.study.base import NonNegativeFloat, PositiveFloat, Range, Slug, StudyModel
+from reportgen.study.base import DataFile, NonNegativeFloat, PositiveFloat, Range, Slug, Span, StudyModel
 from reportgen.study.loadings import FreeLoading, GroundLoading, Loading, PerDofLoading, PulseLoading
 from reportgen.study.systems import SdofSystem, System
 
@@ -169,7 +169,7 @@ class Overlay(StudyModel):
     """A series read from a table and drawn over a case's figures for comparison (measurements,
     another program's results)."""
 
-    file: Annotated[str, Field(min_length=1)]
+    file: DataFile
     """Path to an ``.xlsx`` or ``.csv`` table, relative to the study file."""
     sheet: str | None = None
     """Worksheet name (xlsx; default the first)."""
@@ -252,7 +252,7 @@ class FrequencyResponseCase(CaseBase):
     """Damping ratios to draw (default: the system's own)."""
 
 
-class PeriodRange(StudyModel):
+class PeriodRange(Span):
     """Periods from ``start`` to ``stop`` inclusive."""
 
     start: PositiveFloat
@@ -263,12 +263,6 @@ class PeriodRange(StudyModel):
     """Number of periods."""
     spacing: Literal["log", "linear"] = "log"
     """Logarithmic or linear spacing."""
-
-    @model_validator(mode="after")
-    def _ordered(self) -> PeriodRange:
-        if self.stop <= self.start:
-            raise ValueError(f"stop ({self.stop:g}) must be greater than start ({self.start:g})")
-        return self
 
 
 class ResponseSpectrumCase(CaseBase):

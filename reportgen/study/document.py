@@ -1,4 +1,4 @@
-"""The study file as a whole: front matter, output options, chapters (DESIGN A.2)."""
+"""The study file as a whole: front matter, output options, chapters."""
 
 from __future__ import annotations
 

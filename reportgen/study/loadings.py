@@ -1,4 +1,4 @@
-"""Loadings (``loading.type``) of the study file (DESIGN A.2)."""
+"""Loadings (``loading.type``) of the study file."""
 
 from __future__ import annotations
 
@@ -6,8 +6,8 @@ from typing import Annotated, Any, Literal
 
 from pydantic import Discriminator, Field, Tag, field_validator, model_validator
 
-from reportgen.expression import ExpressionError, parse_expression
-from reportgen.study.base import PositiveFloat, StudyModel
+from reportgen.inputs.expression import ExpressionError, parse_expression
+from reportgen.study.base import DataFile, PositiveFloat, StudyModel
 
 Column = Annotated[str, Field(min_length=1)] | Annotated[int, Field(ge=1)]
 
@@ -111,7 +111,7 @@ class TableLoading(StudyModel):
 
     type: Literal["table"]
     """``table``."""
-    file: Annotated[str, Field(min_length=1)]
+    file: DataFile
     """Path to the table, relative to the study file."""
     sheet: str | None = None
     """Worksheet name (xlsx; default the first sheet)."""
@@ -151,9 +151,9 @@ class GroundLoading(StudyModel):
 
     type: Literal["ground"]
     """``ground``."""
-    record: str | None = None
+    record: DataFile | None = None
     """Path to a PEER NGA ``.AT2`` file (or give ``file``)."""
-    file: str | None = None
+    file: DataFile | None = None
     """Path to an ``.xlsx``/``.csv`` table of time and acceleration."""
     sheet: str | None = None
     """Worksheet name (xlsx)."""
@@ -217,5 +217,3 @@ Loading = Annotated[
         ),
     ),
 ]
-
-ANALYTIC_TYPES = ("harmonic", "step", "ramp", "pulse")

@@ -9,16 +9,14 @@ from __future__ import annotations
 
 import copy
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 from pydantic import BaseModel, TypeAdapter, ValidationError
 
 from reportgen.errors import Problem, StudyError
 from reportgen.study.cases import AnyCase, Case, TimeHistoryCase
 from reportgen.study.document import Study
-
-if TYPE_CHECKING:
-    from reportgen.study.loader import StudySource
+from reportgen.study.source import StudySource, data_path, error_message, format_path
 
 _CASE = TypeAdapter(Case)
 _SWEEP_KEYS = ("sweep", "sweep_mode", "labels", "checks")
@@ -141,7 +139,7 @@ def expand_runs(study: Study, src: StudySource) -> list[Run]:
                 for path, value in params.items():
                     _assign(data, path, copy.deepcopy(value))
                 try:
-                    run_case = _CASE.validate_python(data)
+                    run_case = _CASE.validate_python(data, context={"base_dir": src.path.parent})
                     if isinstance(run_case, TimeHistoryCase):
                         study.time_grid(run_case, f"sweep run {k}")
                 except ValidationError as exc:
@@ -166,14 +164,12 @@ def _run_problems(
     k: int,
     case: AnyCase,
 ) -> list[Problem]:
-    from reportgen.study.loader import _message, data_path, format_path
-
     out = []
     for err in exc.errors(include_url=False):
         path = data_path(err["loc"], data)
         dotted = ".".join(str(p) for p in path)
         hit = next((p for p in params if dotted == p or dotted.startswith(p + ".")), None)
-        message = _message(err, path)
+        message = error_message(err, path)
         if hit is not None:
             position = case.sweep_values().index(params) if case.sweep_mode == "zip" else None
             index = position if position is not None else list(case.sweep[hit]).index(params[hit])

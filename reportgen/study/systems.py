@@ -1,4 +1,4 @@
-"""Systems (``system.type``) and damping models of the study file (DESIGN A.2)."""
+"""Systems (``system.type``) and damping models of the study file."""
 
 from __future__ import annotations
 

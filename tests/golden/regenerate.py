@@ -17,7 +17,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent.parent))
 
 from reportgen.build import build  # noqa: E402
-from reportgen.io.outdir import MANIFEST  # noqa: E402
+from reportgen.output.outdir import MANIFEST  # noqa: E402
 
 GOLDEN = HERE / "small"
 TEXT_SUFFIXES = {".html", ".md", ".csv", ".json"}

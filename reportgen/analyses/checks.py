@@ -1,37 +1,13 @@
-"""Checks: computed values against expected (published) ones, with a pass mark."""
+"""Checks: computed values of a run against expected (published) ones, with a pass mark."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
-from reportgen.assembly import CaseError
-from reportgen.results import RunResult
+from reportgen.analyses.base import CheckRow, RunResult
+from reportgen.errors import CaseError
+from reportgen.present import ReportTable, fmt
 from reportgen.study.cases import Check
-
-
-@dataclass(frozen=True)
-class CheckRow:
-    """One compared value.
-
-    Attributes
-    ----------
-    quantity : str
-    at : float
-    computed, expected, difference, tolerance : float
-    passed : bool
-    source : str
-    """
-
-    quantity: str
-    at: float
-    computed: float
-    expected: float
-    difference: float
-    tolerance: float
-    passed: bool
-    source: str
 
 
 def evaluate_checks(checks: list[Check], result: RunResult, run_index: int) -> list[CheckRow]:
@@ -57,3 +33,28 @@ def evaluate_checks(checks: list[Check], result: RunResult, run_index: int) -> l
             limit = check.tolerance * abs(expected) if check.relative else check.tolerance
             rows.append(CheckRow(check.quantity, at, computed, expected, diff, limit, abs(diff) <= limit, check.source))
     return rows
+
+
+def check_table(case, results: list[RunResult]) -> list[ReportTable]:
+    """The comparison table of a case's checks (none when the case has none)."""
+    many = len(results) > 1
+    rows = [
+        ([r.label] if many else [])
+        + [
+            c.quantity,
+            fmt(c.at),
+            f"{c.computed:.6g}",
+            f"{c.expected:.6g}",
+            f"{c.difference:.2e}",
+            f"{c.tolerance:.2e}",
+            "pass" if c.passed else "FAIL",
+        ]
+        for r in results
+        for c in r.checks
+    ]
+    if not rows:
+        return []
+    sources = "; ".join(dict.fromkeys(c.source for r in results for c in r.checks))
+    passed = sum(c.passed for r in results for c in r.checks)
+    header = (["Run"] if many else []) + ["quantity", "at", "computed", "expected", "difference", "tolerance", "result"]
+    return [ReportTable(f"{case.title}: comparison with {sources} ({passed} of {len(rows)} pass)", header, rows)]

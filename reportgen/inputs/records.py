@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from reportgen.loads.tables import DataFileError
+from reportgen.inputs.tables import DataFileError
 
 _NEW_STYLE = re.compile(r"NPTS\s*=\s*(\d+)\s*,\s*DT\s*=\s*([-+0-9.Ee]+)", re.IGNORECASE)
 _OLD_STYLE = re.compile(r"^\s*(\d+)\s+([-+0-9.Ee]+)\s+NPTS\s*,\s*DT", re.IGNORECASE)

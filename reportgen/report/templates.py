@@ -1,8 +1,9 @@
 """Jinja2 rendering of the report.
 
 HTML templates are autoescaped (anything a study puts into the page shows as text);
-the Markdown environment escapes plain text for Markdown. Fragments already rendered
-from the study's Markdown are marked safe by :mod:`reportgen.report` and pass through.
+the Markdown environment escapes plain text for Markdown. The view model's fragments
+already rendered from the study's Markdown (``*_html``, ``*_md``) go through the ``safe_html``
+and ``raw`` filters the templates apply to them.
 """
 
 from __future__ import annotations
@@ -12,14 +13,15 @@ from pathlib import Path
 import jinja2
 from markupsafe import Markup as SafeHtml
 
-from reportgen.markup import escape_markdown
-from reportgen.report import ReportView
+from reportgen.report.markup import escape_markdown
+from reportgen.report.view import ReportView
 
 
 def default_templates_dir() -> Path:
     """The templates shipped with reportgen (inside the wheel, or the source tree's ``templates/``)."""
-    packaged = Path(__file__).parent / "_templates"
-    return packaged if packaged.is_dir() else Path(__file__).resolve().parent.parent / "templates"
+    package = Path(__file__).resolve().parents[1]
+    packaged = package / "_templates"
+    return packaged if packaged.is_dir() else package.parent / "templates"
 
 
 def template_dirs(override: Path | None) -> list[Path]:
@@ -27,8 +29,16 @@ def template_dirs(override: Path | None) -> list[Path]:
     return ([override] if override is not None else []) + [default_templates_dir()]
 
 
-def _loader(dirs: list[Path]) -> jinja2.BaseLoader:
-    return jinja2.FileSystemLoader([str(d) for d in dirs])
+def _environment(dirs: list[Path], **options: object) -> jinja2.Environment:
+    """The Jinja environment both reports share: strict undefined names, tidy whitespace."""
+    return jinja2.Environment(
+        loader=jinja2.FileSystemLoader([str(d) for d in dirs]),
+        undefined=jinja2.StrictUndefined,
+        trim_blocks=True,
+        lstrip_blocks=True,
+        keep_trailing_newline=True,
+        **options,  # type: ignore[arg-type]
+    )
 
 
 def theory_dir(dirs: list[Path], topic_file: str = "sdof_free.md") -> Path:
@@ -49,29 +59,14 @@ def _md_finalize(value: object) -> object:
 
 def render_html(view: ReportView, dirs: list[Path]) -> str:
     """``index.html`` of the report."""
-    env = jinja2.Environment(
-        loader=_loader(dirs),
-        autoescape=True,
-        undefined=jinja2.StrictUndefined,
-        trim_blocks=True,
-        lstrip_blocks=True,
-        keep_trailing_newline=True,
-    )
+    env = _environment(dirs, autoescape=True)
     env.filters["safe_html"] = SafeHtml
     return env.get_template("html/index.html.j2").render(report=view)
 
 
 def render_markdown(view: ReportView, dirs: list[Path]) -> str:
     """``report.md`` of the report."""
-    env = jinja2.Environment(
-        loader=_loader(dirs),
-        autoescape=False,
-        finalize=_md_finalize,
-        undefined=jinja2.StrictUndefined,
-        trim_blocks=True,
-        lstrip_blocks=True,
-        keep_trailing_newline=True,
-    )
+    env = _environment(dirs, autoescape=False, finalize=_md_finalize)
     env.filters["raw"] = SafeHtml
     env.filters["cell"] = lambda v: SafeHtml(escape_markdown(v).replace("\n", " "))
     return env.get_template("markdown/report.md.j2").render(report=view)

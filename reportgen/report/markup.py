@@ -36,8 +36,8 @@ class Target:
 
 
 @dataclass
-class Markup:
-    """Converts the report's Markdown; numbers display equations per chapter.
+class MarkdownRenderer:
+    """Renders the report's Markdown to HTML and GitHub Markdown; numbers display equations per chapter.
 
     Attributes
     ----------

@@ -1,0 +1,437 @@
+"""Time-history analysis: responses u, v, a of a system to a loading over the case's time grid."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.integrate import cumulative_trapezoid
+
+from reportgen.analyses import time_history_figures as figs
+from reportgen.analyses.base import Analysis, ModalSummary, Peak, RunResult, peak_of, system_data
+from reportgen.analyses.modal import draw_modes, frequencies_table
+from reportgen.dynamics import MethodError, Response, frequency_response
+from reportgen.errors import CaseError
+from reportgen.model import (
+    LoadSamples,
+    OverlaySeries,
+    SystemModel,
+    analytic_load,
+    case_system,
+    read_overlays,
+    sample_loading,
+)
+from reportgen.present import ReportTable, fmt
+from reportgen.study import Run, Study, TimeGrid, TimeHistoryCase
+from reportgen.study.base import MAX_SAMPLE_DOFS
+from reportgen.study.document import Units
+from reportgen.study.loadings import FreeLoading, GroundLoading, HarmonicLoading, PerDofLoading, RampLoading
+
+METHOD_TEXT = {
+    "closed_form": "closed form",
+    "exact": "exact solution for loads linear between samples (first-order hold)",
+    "newmark": "Newmark-β",
+    "central_difference": "central difference",
+}
+
+
+@dataclass(frozen=True)
+class Energies:
+    """Energy balance over time [force·length], each (N,).
+
+    Attributes
+    ----------
+    kinetic, strain : ndarray
+    dissipated : ndarray
+        Work of the damping forces.
+    input : ndarray
+        Work of the effective load plus the initial energy.
+    """
+
+    kinetic: np.ndarray
+    strain: np.ndarray
+    dissipated: np.ndarray
+    input: np.ndarray
+
+
+@dataclass(frozen=True)
+class SdofSummary:
+    """Oscillator properties and derived values of a one-DoF run (None where they do not apply).
+
+    Attributes
+    ----------
+    wn : float [rad/s]
+    fn : float [Hz]
+    Tn : float [s]
+    zeta : float
+    wD : float [rad/s]
+        Damped frequency (0 at and above critical damping).
+    u_st : float or None [length]
+        Static displacement of the load's amplitude.
+    Rd_peak : float or None
+        ``max|u| / |u_st|``.
+    ratio : float or None
+        Forcing over natural frequency of a harmonic load.
+    steady_amplitude : float or None [length]
+    steady_phase : float or None [deg]
+    """
+
+    wn: float
+    fn: float
+    Tn: float
+    zeta: float
+    wD: float  # noqa: N815 (ω_D as the report writes it)
+    u_st: float | None = None
+    Rd_peak: float | None = None
+    ratio: float | None = None
+    steady_amplitude: float | None = None
+    steady_phase: float | None = None
+
+
+@dataclass(frozen=True)
+class TimeHistoryInputs:
+    """A time-history run ready to solve."""
+
+    system: SystemModel
+    grid: TimeGrid
+    samples: LoadSamples
+    u0: np.ndarray
+    v0: np.ndarray
+    method: str
+    overlays: list[OverlaySeries] = field(default_factory=list)
+
+
+@dataclass(frozen=True)
+class TimeHistoryDetail:
+    """What the figures and tables of a time-history run read.
+
+    Attributes
+    ----------
+    t : ndarray (N,) [s]
+    u, v, a : ndarray (N, n)
+        Relative to the ground under ground motion.
+    p : ndarray (N, n) [force]
+    ground : ndarray (N,) or None [length/s²]
+    steady : ndarray (N, n) or None
+        Steady-state part of a harmonic response in closed form.
+    energy : Energies
+    system : SystemModel
+    overlays : list of OverlaySeries
+    sdof : SdofSummary or None
+        For one DoF.
+    energy_error : float
+        Largest energy-balance residual over the largest energy.
+    """
+
+    t: np.ndarray
+    u: np.ndarray
+    v: np.ndarray
+    a: np.ndarray
+    p: np.ndarray
+    ground: np.ndarray | None
+    steady: np.ndarray | None
+    energy: Energies
+    system: SystemModel
+    overlays: list[OverlaySeries]
+    sdof: SdofSummary | None
+    energy_error: float
+
+    @property
+    def n(self) -> int:
+        """Number of degrees of freedom."""
+        return self.u.shape[1]
+
+
+def _initial(value: float | list[float], n: int, key: str) -> np.ndarray:
+    arr = np.atleast_1d(np.asarray(value, dtype=float))
+    if arr.size == 1:
+        return np.full(n, arr[0])
+    if arr.size != n:
+        raise CaseError(("initial", key), f"{key} has {arr.size} values for a system with {n} DoF")
+    return arr
+
+
+def _choose_method(case: TimeHistoryCase, system: SystemModel, samples: LoadSamples) -> str:
+    closed_form = samples.closed_form and samples.ground is None
+    if case.method == "closed_form" and not closed_form:
+        raise CaseError(
+            ("method",),
+            "no closed form exists for this loading (tables, formulas and ground "
+            "records need method: exact, newmark or central_difference)",
+        )
+    if case.method != "auto":
+        return case.method
+    return "closed_form" if closed_form and system.classical and np.all(system.modes.omega > 0) else "exact"
+
+
+def _energies(system: SystemModel, res: Response, p_eff: np.ndarray) -> Energies:
+    """Kinetic, strain, dissipated and input energy; the input is the work of p_eff on u."""
+    u, v, t = res.u, res.v, res.t
+    kinetic = 0.5 * np.sum(v * (v @ system.M.T), axis=1)
+    strain = 0.5 * np.sum(u * (u @ system.K.T), axis=1)
+    dissipated = cumulative_trapezoid(np.sum(v * (v @ system.C.T), axis=1), t, initial=0.0)
+    work = cumulative_trapezoid(np.sum(p_eff * v, axis=1), t, initial=0.0) + kinetic[0] + strain[0]
+    return Energies(kinetic, strain, dissipated, work)
+
+
+def _energy_error(e: Energies) -> float:
+    balance = e.kinetic + e.strain + e.dissipated - e.input
+    scale = max(float(np.max(np.abs(e.input))), float(e.kinetic[0] + e.strain[0]), np.finfo(float).tiny)
+    return float(np.max(np.abs(balance)) / scale)
+
+
+def _sdof_summary(case: TimeHistoryCase, system: SystemModel, peak_u: Peak) -> SdofSummary:
+    base: dict[str, float] = system_data(system)
+    wn, zeta = base["wn"], base["zeta"]
+    k = float(system.K[0, 0])
+    loading = case.loading
+    amplitude = (
+        getattr(loading, "amplitude", None) if getattr(loading, "type", "") in ("step", "pulse", "harmonic") else None
+    )
+    if isinstance(loading, RampLoading) and loading.rise_time is not None:
+        amplitude = loading.effective_rate * loading.rise_time
+    if amplitude:
+        base.update(u_st=amplitude / k, Rd_peak=peak_u.value / abs(amplitude / k))
+    if isinstance(loading, HarmonicLoading):
+        r = analytic_load(loading, system.omega_1).omega / wn  # type: ignore[attr-defined]
+        fr = frequency_response([r], [zeta])
+        base.update(
+            ratio=r,
+            steady_amplitude=float(abs(loading.amplitude) / k * fr.amplification[0, 0]),
+            steady_phase=float(fr.phase[0, 0]),
+        )
+    return SdofSummary(**base)
+
+
+def _columns(t: np.ndarray, res: Response, samples: LoadSamples) -> dict[str, np.ndarray]:
+    n = res.u.shape[1]
+    names = [""] if n == 1 else [str(i + 1) for i in range(n)]
+    columns: dict[str, np.ndarray] = {"t": t}
+    for key, arr in (("u", res.u), ("v", res.v), ("a", res.a), ("p", samples.force)):
+        for i, suffix in enumerate(names):
+            columns[key + suffix] = arr[:, i]
+    if samples.ground is not None:
+        columns["ag"] = samples.ground
+        a_total = res.a_total
+        for i, suffix in enumerate(names):
+            columns["a_total" + suffix] = a_total[:, i]  # type: ignore[index]
+    return columns
+
+
+def _method_text(case: TimeHistoryCase, method: str, res: Response, n: int) -> str:
+    gamma, beta = case.newmark_parameters
+    return (
+        METHOD_TEXT[method]
+        + (f" (γ = {gamma:g}, β = {beta:.6g})" if method == "newmark" else "")
+        + ("; modal superposition" if res.route == "modal" and n > 1 else "")
+        + ("; state-space (non-classical damping)" if res.route == "state_space" else "")
+    )
+
+
+class TimeHistoryAnalysis(Analysis):
+    """Responses u, v, a (and the load) over the case's time grid."""
+
+    kind = "time_history"
+    drawers = figs.DRAWERS
+    captions = figs.CAPTIONS
+
+    def prepare(self, run: Run, study: Study) -> TimeHistoryInputs:
+        case = run.case
+        assert isinstance(case, TimeHistoryCase)
+        system = case_system(case)
+        n = system.n
+        grid = study.time_grid(case)
+        if grid.n * n > MAX_SAMPLE_DOFS:
+            raise CaseError(
+                ("time",),
+                f"{grid.n:,} samples x {n} DoF = {grid.n * n:,} values per quantity; at most "
+                f"{MAX_SAMPLE_DOFS:,} are allowed: use a larger dt or a shorter time span",
+            )
+        u0, v0 = _initial(case.initial.u0, n, "u0"), _initial(case.initial.v0, n, "v0")
+        samples = sample_loading(case.loading, grid, n, system.omega_1)
+        method = _choose_method(case, system, samples)
+        if "decomposition" in case.figure_plots and not (method == "closed_form" and _harmonic(case)):
+            raise CaseError(
+                ("plots",),
+                "plot 'decomposition' needs a harmonic load solved in closed form (method auto or closed_form)",
+            )
+        overlays, sources = read_overlays(case, n)
+        samples.sources.extend(sources)
+        return TimeHistoryInputs(system, grid, samples, u0, v0, method, overlays)
+
+    def solve(self, run: Run, prepared: TimeHistoryInputs) -> RunResult[TimeHistoryDetail]:
+        case = run.case
+        assert isinstance(case, TimeHistoryCase)
+        system, grid, samples, method = prepared.system, prepared.grid, prepared.samples, prepared.method
+        t = grid.start + grid.dt * np.arange(grid.n)
+        try:
+            if method == "closed_form":
+                res = system.linear.closed_form_response(t, samples.analytic, prepared.u0, prepared.v0)
+            else:
+                res = system.linear.response(
+                    grid.dt,
+                    grid.n,
+                    force=samples.force,
+                    ground=samples.ground,
+                    u0=prepared.u0,
+                    v0=prepared.v0,
+                    method=method,
+                    newmark=case.newmark_parameters,
+                    t_start=grid.start,
+                )
+        except MethodError as exc:
+            raise CaseError(("method",), str(exc)) from None
+        columns = _columns(t, res, samples)
+        peaks = {k: peak_of(x, t) for k, x in columns.items() if k != "t" and not k.startswith("p") and k != "ag"}
+        n = system.n
+        ground = samples.ground
+        p_eff = samples.force if ground is None else samples.force - np.outer(ground, system.M @ np.ones(n))
+        energy = _energies(system, res, p_eff)
+        sdof = _sdof_summary(case, system, peaks["u"]) if n == 1 else None
+        detail = TimeHistoryDetail(
+            t, res.u, res.v, res.a, samples.force, ground, res.steady, energy, system, prepared.overlays, sdof,
+            _energy_error(energy),
+        )  # fmt: skip
+        return RunResult.of_run(
+            run,
+            columns,
+            detail,
+            peaks=peaks,
+            modal=ModalSummary.of(system),
+            system_data=system_data(system),
+            method=_method_text(case, method, res, n),
+            notes=samples.notes,
+            sources=samples.sources,
+        )
+
+    def figures(self, case, results):
+        ids = tuple(r.run_id for r in results)
+        kinds = []
+        for plot in case.figure_plots:
+            if plot in figs.QUANTITY and results[0].detail.n > 1 and case.layout == "stack":
+                kinds.extend((plot, (rid,)) for rid in ids)
+            elif plot == "modes":
+                kinds.append(("modes", ids[:1]))
+            else:
+                kinds.append((plot, ids))
+        return kinds
+
+    def caption(self, case, kind):
+        if kind == "acceleration" and isinstance(case.loading, GroundLoading):
+            return "total acceleration response"
+        return super().caption(case, kind)
+
+    def draw(self, kind, fig, case, results, units):
+        if kind == "modes":
+            draw_modes(fig, results[0].detail.system)
+        else:
+            super().draw(kind, fig, case, results, units)
+
+    def tables(self, case, results, units):
+        if results[0].detail.n == 1:
+            return _sdof_tables(case, results, units)
+        return _mdof_tables(case, results, units)
+
+    def theory_topics(self, case):
+        return _theory_topics(case)
+
+
+def _harmonic(case: TimeHistoryCase) -> bool:
+    """Whether a harmonic force acts (whose steady state the closed form separates)."""
+    loads = case.loading.loads.values() if isinstance(case.loading, PerDofLoading) else [case.loading]
+    return any(isinstance(ld, HarmonicLoading) for ld in loads)
+
+
+def _theory_topics(case: TimeHistoryCase) -> list[str]:
+    loading = case.loading
+    topics: list[str] = []
+    if case.system.type == "sdof":
+        kind = loading.type  # type: ignore[union-attr]
+        simple = {"free": "sdof_free", "harmonic": "sdof_harmonic", "step": "sdof_step", "ramp": "sdof_ramp"}
+        topics.append(simple.get(kind, "sdof_pulse" if kind == "pulse" else "general_loading"))
+        if kind == "ground":
+            topics.insert(0, "ground_motion")
+    else:
+        topics += ["mdof_equations", "modal_analysis"]
+        topics.append("mdof_free" if isinstance(loading, FreeLoading) else "mdof_forced")
+        damping = getattr(case.system, "damping", None)
+        if (damping is not None and damping.type != "none") or getattr(case.system, "dampers", None):
+            topics.append("damping_models")
+        if isinstance(loading, GroundLoading):
+            topics.append("ground_motion")
+        if isinstance(loading, PerDofLoading) and any(
+            ld.type in ("table", "expression") for ld in loading.loads.values()
+        ):
+            topics.append("general_loading")
+    if case.method in ("newmark", "central_difference"):
+        topics.append("time_stepping")
+    return topics
+
+
+_SDOF_EXTRA = ("u_st", "ratio", "steady_amplitude", "steady_phase")
+
+
+def _sdof_tables(case: TimeHistoryCase, results: list[RunResult], units: Units) -> list[ReportTable]:
+    L, T = units.length, units.time
+    many = len(results) > 1
+    first: SdofSummary = results[0].detail.sdof
+    props_header = (["Run"] if many else []) + [f"ωn [rad/{T}]", "fn [Hz]", f"Tn [{T}]", "ζ", f"ωD [rad/{T}]"]
+    extra = [k for k in _SDOF_EXTRA if getattr(first, k) is not None]
+    names = {
+        "u_st": f"u_st = F0/k [{L}]",
+        "ratio": "ω/ωn",
+        "steady_amplitude": f"steady amplitude [{L}]",
+        "steady_phase": "phase lag [deg]",
+    }
+    props_header += [names[k] for k in extra]
+    props = []
+    for r in results:
+        s = r.detail.sdof
+        props.append(
+            ([r.label] if many else [])
+            + [fmt(getattr(s, k)) for k in ("wn", "fn", "Tn", "zeta", "wD")]
+            + [fmt(getattr(s, k)) for k in extra]
+        )
+    peak_keys = [k for k in ("u", "v", "a", "a_total") if k in results[0].peaks]
+    units_of = {"u": L, "v": f"{L}/{T}", "a": f"{L}/{T}²", "a_total": f"{L}/{T}²"}
+    peaks_header = (["Run"] if many else []) + [
+        h for k in peak_keys for h in (f"max |{k}| [{units_of[k]}]", f"at t [{T}]")
+    ]
+    if first.Rd_peak is not None:
+        peaks_header.append("max |u| / u_st")
+    peaks_header.append("energy balance error")
+    peaks = []
+    for r in results:
+        row = ([r.label] if many else []) + [x for k in peak_keys for x in (fmt(r.peaks[k].value), fmt(r.peaks[k].at))]
+        if r.detail.sdof.Rd_peak is not None:
+            row.append(fmt(r.detail.sdof.Rd_peak))
+        row.append(f"{r.detail.energy_error:.1e}")
+        peaks.append(row)
+    return [
+        ReportTable(f"{case.title}: oscillator properties", props_header, props),
+        ReportTable(f"{case.title}: peak responses", peaks_header, peaks),
+    ]
+
+
+def _mdof_tables(case: TimeHistoryCase, results: list[RunResult], units: Units) -> list[ReportTable]:
+    first = results[0]
+    system = first.detail.system
+    title = f"{case.title}: natural frequencies and modal damping (damping: {system.damping})"
+    tables = [frequencies_table(title, system, units, False)]
+    many = len(results) > 1
+    keys = ["u", "v", "a"] + (["a_total"] if "a_total1" in first.peaks else [])
+    header = (["Run"] if many else []) + ["DoF"] + [h for k in keys for h in (f"max |{k}|", "at t")]
+    rows = []
+    for r in results:
+        for i in range(system.n):
+            rows.append(
+                ([r.label] if many else [])
+                + [str(i + 1)]
+                + [x for k in keys for x in (fmt(r.peaks[f"{k}{i + 1}"].value), fmt(r.peaks[f"{k}{i + 1}"].at))]
+            )
+    caption = (
+        f"{case.title}: peak responses per DoF (u [{units.length}], v [{units.length}/{units.time}], "
+        f"a [{units.length}/{units.time}²], t [{units.time}])"
+    )
+    tables.append(ReportTable(caption, header, rows))
+    return tables

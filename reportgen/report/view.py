@@ -1,0 +1,329 @@
+"""The report's content, computed in Python and handed to the templates to present.
+
+Numbering (chapters, sections, figures, tables, equations), cross-reference targets,
+settings tables, result tables and theory sections are all decided here; the Jinja2
+templates only lay them out.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from reportgen.analyses import ANALYSES, RunResult, check_table
+from reportgen.present import ReportTable, fmt
+from reportgen.report.figures import FigurePlan
+from reportgen.report.markup import MarkdownRenderer, Target
+from reportgen.study import AnyCase, LoadedStudy
+from reportgen.study.document import Chapter
+
+THEORY_TITLES = {
+    "sdof_free": "Free vibration of a single degree of freedom",
+    "sdof_harmonic": "Response to harmonic force",
+    "sdof_step": "Response to a step force",
+    "sdof_ramp": "Response to a ramp force",
+    "sdof_pulse": "Response to pulses",
+    "general_loading": "Arbitrary loads: the exact piecewise-linear solution",
+    "ground_motion": "Ground motion",
+    "time_stepping": "Time-stepping methods",
+    "mdof_equations": "Equations of motion of many degrees of freedom",
+    "modal_analysis": "Natural modes",
+    "mdof_free": "Free vibration by modal superposition",
+    "mdof_forced": "Forced vibration of many degrees of freedom",
+    "damping_models": "Damping models",
+    "frequency_response": "Frequency response",
+    "response_spectrum": "Response spectrum",
+    "shock_spectrum": "Shock spectrum",
+}
+SKIP_SETTINGS = {"id", "title", "description", "caption", "plots", "layout", "xlim", "labels"}
+
+
+@dataclass
+class FigureEntry:
+    """A figure as the templates show it."""
+
+    number: str
+    anchor: str
+    caption: str
+    src: str
+
+
+@dataclass
+class TheorySection:
+    """A theory section (from ``templates/theory/<topic>.md``)."""
+
+    number: str
+    anchor: str
+    title: str
+    html: str
+    markdown: str
+
+
+@dataclass
+class CaseSection:
+    """One case: its settings, listing, figures and tables."""
+
+    number: str
+    anchor: str
+    title: str
+    description_html: str
+    description_md: str
+    settings: list[tuple[str, str]]
+    listing: str
+    method: str
+    notes: list[str]
+    matrices_html: str
+    matrices_md: str
+    figures: list[FigureEntry]
+    tables: list[ReportTable]
+    data_files: list[tuple[str, str]]
+
+
+@dataclass
+class ChapterView:
+    """A numbered chapter."""
+
+    number: int
+    anchor: str
+    title: str
+    intro_html: str
+    intro_md: str
+    theory: list[TheorySection]
+    sections: list[CaseSection]
+    closing_html: str
+    closing_md: str
+
+
+@dataclass
+class AppendixView:
+    """A lettered appendix."""
+
+    letter: str
+    anchor: str
+    title: str
+    html: str
+    markdown: str
+
+
+@dataclass
+class ReportView:
+    """Everything the report templates present."""
+
+    title: str
+    subtitle: str | None
+    authors: list[str]
+    institution: str | None
+    date: str | None
+    abstract_html: str
+    abstract_md: str
+    chapters: list[ChapterView]
+    figures: list[FigureEntry]
+    tables: list[ReportTable]
+    conclusions_html: str
+    conclusions_md: str
+    references: list[str]
+    appendices: list[AppendixView]
+
+
+def _flatten(prefix: str, value: Any, rows: list[tuple[str, str]]) -> None:
+    if isinstance(value, dict):
+        for k, v in value.items():
+            _flatten(f"{prefix}.{k}" if prefix else str(k), v, rows)
+    elif isinstance(value, list) and value and isinstance(value[0], dict):
+        for i, v in enumerate(value):
+            _flatten(f"{prefix}[{i}]", v, rows)
+    else:
+        rows.append((prefix, fmt(value)))
+
+
+def case_settings(case: AnyCase, raw: dict[str, Any]) -> list[tuple[str, str]]:
+    """Key path and value of every setting given in the study for a case."""
+    rows: list[tuple[str, str]] = [("analysis", case.analysis)]
+    for key, value in raw.items():
+        if key not in SKIP_SETTINGS and key != "analysis":
+            _flatten(str(key), value, rows)
+    return rows
+
+
+class _ListingDumper(yaml.SafeDumper):
+    """YAML for the report's listings: multi-line text as literal blocks, as a person writes it."""
+
+
+def _text_representer(dumper: yaml.SafeDumper, value: str) -> yaml.Node:
+    style = "|" if "\n" in value else None
+    return dumper.represent_scalar("tag:yaml.org,2002:str", value, style=style)
+
+
+_ListingDumper.add_representer(str, _text_representer)
+
+
+def listing_yaml(data: Any) -> str:
+    """A case's study data as YAML: keys in their order, short lists inline, text blocks literal."""
+    return yaml.dump(
+        data, Dumper=_ListingDumper, sort_keys=False, allow_unicode=True, default_flow_style=None, width=100
+    )
+
+
+def _matrix_latex(name: str, mat: np.ndarray) -> str:
+    rows = r" \\ ".join(" & ".join(f"{x:.5g}" for x in row) for row in mat)
+    return rf"\mathbf{{{name}}} = \begin{{bmatrix}} {rows} \end{{bmatrix}}"
+
+
+@dataclass
+class _Numbering:
+    """Numbers and cross-reference targets decided before any text is rendered."""
+
+    targets: dict[tuple[str, str, int], Target]
+    plans_by_case: dict[str, list[FigurePlan]]
+    tables_by_case: dict[str, list[ReportTable]]
+    theory_by_chapter: list[list[str]]
+
+
+def _chapter_topics(chapter: Chapter, seen: set[str]) -> list[str]:
+    """Theory topics a chapter introduces (each topic once in the report, where first needed)."""
+    topics: list[str] = []
+    for case in chapter.cases:
+        for topic in ANALYSES[case.analysis].theory_topics(case):
+            if topic not in seen:
+                seen.add(topic)
+                topics.append(topic)
+    return topics
+
+
+def _number(loaded: LoadedStudy, grouped: dict[str, list[RunResult]], plans: list[FigurePlan]) -> _Numbering:
+    study = loaded.study
+    out = _Numbering({}, {}, {}, [])
+    for plan in plans:
+        same_case = out.plans_by_case.setdefault(plan.case_id, [])
+        same_case.append(plan)
+        out.targets[("fig", plan.case_id, len(same_case))] = Target(f"Fig {plan.number}", plan.anchor)
+    seen: set[str] = set()
+    for ci, chapter in enumerate(study.chapters, start=1):
+        topics = _chapter_topics(chapter, seen)
+        out.theory_by_chapter.append(topics)
+        table_no = 0
+        for si, case in enumerate(chapter.cases, start=len(topics) + 1):
+            out.targets[("sec", case.id, 1)] = Target(f"Section {ci}.{si}", case.id)
+            tables = ANALYSES[case.analysis].tables(case, grouped[case.id], study.units)
+            tables += check_table(case, grouped[case.id])
+            for k, table in enumerate(tables, start=1):
+                table_no += 1
+                table.number, table.anchor = f"{ci}.{table_no}", f"tab-{ci}-{table_no}"
+                out.targets[("tab", case.id, k)] = Target(f"Table {table.number}", table.anchor)
+            out.tables_by_case[case.id] = tables
+    return out
+
+
+def _matrices(results: list[RunResult]) -> tuple[str, str]:
+    """M, K (and C) of a small many-DoF system as MathML and as Markdown math."""
+    system = getattr(results[0].detail, "system", None)
+    if system is None or not 1 < system.n <= 8:
+        return "", ""
+    parts = [_matrix_latex("M", system.M), _matrix_latex("K", system.K)]
+    if np.any(system.C):
+        parts.append(_matrix_latex("C", system.C))
+    return "".join(MarkdownRenderer.latex_html(p) for p in parts), "\n".join(f"$$\n{p}\n$$\n" for p in parts)
+
+
+@dataclass(frozen=True)
+class _Context:
+    loaded: LoadedStudy
+    grouped: dict[str, list[RunResult]]
+    numbering: _Numbering
+    figure_src: dict[str, str]
+    markup: MarkdownRenderer
+
+
+def _case_section(ctx: _Context, ci: int, si: int, case: AnyCase, raw: dict[str, Any]) -> CaseSection:
+    results = ctx.grouped[case.id]
+    matrices_html, matrices_md = _matrices(results)
+    csv = "csv" in ctx.loaded.study.output.data
+    return CaseSection(
+        number=f"{ci}.{si}",
+        anchor=case.id,
+        title=case.title,
+        description_html=ctx.markup.to_html(case.description),
+        description_md=ctx.markup.to_markdown(case.description),
+        settings=case_settings(case, raw),
+        listing=listing_yaml(raw),
+        method=results[0].method,
+        notes=list(dict.fromkeys(note for r in results for note in r.notes)),
+        matrices_html=matrices_html,
+        matrices_md=matrices_md,
+        figures=[
+            FigureEntry(p.number, p.anchor, p.caption, ctx.figure_src[p.file])
+            for p in ctx.numbering.plans_by_case.get(case.id, [])
+        ],
+        tables=ctx.numbering.tables_by_case[case.id],
+        data_files=[(r.run_id, f"data/{r.run_id}.csv") for r in results] if csv else [],
+    )
+
+
+def _theory_section(ctx: _Context, theory_dir: Path, number: str, topic: str) -> TheorySection:
+    text = (theory_dir / f"{topic}.md").read_text(encoding="utf-8")
+    anchor = "theory-" + topic.replace("_", "-")
+    return TheorySection(number, anchor, THEORY_TITLES[topic], ctx.markup.to_html(text), ctx.markup.to_markdown(text))
+
+
+def _chapter_view(ctx: _Context, ci: int, chapter: Chapter, theory_dir: Path) -> ChapterView:
+    markup = ctx.markup
+    markup.chapter = str(ci)
+    intro_html, intro_md = markup.to_html(chapter.intro), markup.to_markdown(chapter.intro)
+    topics = ctx.numbering.theory_by_chapter[ci - 1]
+    theory = [_theory_section(ctx, theory_dir, f"{ci}.{k}", t) for k, t in enumerate(topics, start=1)]
+    raw_cases = ctx.loaded.source.data["chapters"][ci - 1].get("cases", [])
+    sections = [_case_section(ctx, ci, len(theory) + 1 + j, case, raw_cases[j]) for j, case in enumerate(chapter.cases)]
+    closing_html, closing_md = markup.to_html(chapter.closing), markup.to_markdown(chapter.closing)
+    return ChapterView(
+        ci, f"chapter-{ci}", chapter.title, intro_html, intro_md, theory, sections, closing_html, closing_md
+    )
+
+
+def _appendices(ctx: _Context) -> list[AppendixView]:
+    out = []
+    for k, app in enumerate(ctx.loaded.study.appendices):
+        letter = chr(ord("A") + k)
+        ctx.markup.chapter = letter
+        html = ctx.markup.to_html(app.body)
+        out.append(
+            AppendixView(letter, f"appendix-{letter.lower()}", app.title, html, ctx.markup.to_markdown(app.body))
+        )
+    ctx.markup.chapter = ""
+    return out
+
+
+def build_view(
+    loaded: LoadedStudy,
+    grouped: dict[str, list[RunResult]],
+    plans: list[FigurePlan],
+    figure_src: dict[str, str],
+    theory_dir: Path,
+) -> ReportView:
+    """Number everything, resolve cross-references and render all Markdown."""
+    study = loaded.study
+    numbering = _number(loaded, grouped, plans)
+    ctx = _Context(loaded, grouped, numbering, figure_src, MarkdownRenderer(numbering.targets))
+    chapters = [_chapter_view(ctx, ci, ch, theory_dir) for ci, ch in enumerate(study.chapters, start=1)]
+    ctx.markup.chapter = ""
+    appendices = _appendices(ctx)
+    markup = ctx.markup
+    return ReportView(
+        title=study.title,
+        subtitle=study.subtitle,
+        authors=list(study.authors),
+        institution=study.institution,
+        date=study.date,
+        abstract_html=markup.to_html(study.abstract),
+        abstract_md=markup.to_markdown(study.abstract),
+        chapters=chapters,
+        figures=[f for ch in chapters for s in ch.sections for f in s.figures],
+        tables=[t for ch in chapters for s in ch.sections for t in s.tables],
+        conclusions_html=markup.to_html(study.conclusions),
+        conclusions_md=markup.to_markdown(study.conclusions),
+        references=list(study.references),
+        appendices=appendices,
+    )
