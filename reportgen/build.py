@@ -12,6 +12,7 @@ from pathlib import Path
 from reportgen import __version__
 from reportgen.analyses import RunResult
 from reportgen.errors import Problem, StudyError
+from reportgen.limits import DEFAULT, Limits
 from reportgen.output import (
     check_replaceable,
     csv_bytes,
@@ -155,13 +156,15 @@ def build(
     jobs: int = 1,
     templates: Path | None = None,
     progress: Progress | None = None,
+    limits: Limits = DEFAULT,
 ) -> BuildOutput:
     """Build the report of a study into ``out`` (default ``build/<study stem>/``)."""
-    loaded = load_study(study_path)
+    loaded = load_study(study_path, limits)
     out_dir = Path(out) if out is not None else Path("build") / Path(study_path).stem
     check_replaceable(out_dir, [loaded.source.path, *data_files(loaded)])
     with _executor(jobs) as executor:
-        results = compute_all(loaded, executor, (lambda d, n: progress("runs computed", d, n)) if progress else None)
+        counter = (lambda d, n: progress("runs computed", d, n)) if progress else None
+        results = compute_all(loaded, executor, limits, counter)
         grouped = group_by_case(results)
         plans, images = _draw_all(loaded, grouped, executor, progress)
     files = _report_files(loaded, grouped, plans, images, templates)
@@ -170,8 +173,8 @@ def build(
     return BuildOutput(out_dir, len(results), len(plans), _failed_checks(results))
 
 
-def validate(study_path: str | Path) -> LoadedStudy:
+def validate(study_path: str | Path, limits: Limits = DEFAULT) -> LoadedStudy:
     """Load and check a study, and prepare every run (systems, loads, data files) without solving."""
-    loaded = load_study(study_path)
-    check_all(loaded)
+    loaded = load_study(study_path, limits)
+    check_all(loaded, limits)
     return loaded

@@ -15,6 +15,7 @@ from pathlib import Path
 
 from reportgen import __version__
 from reportgen.errors import StudyError
+from reportgen.limits import DEFAULT, Limits
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -38,6 +39,14 @@ def _parser() -> argparse.ArgumentParser:
     )
     v = sub.add_parser("validate", help="check a study file without computing")
     v.add_argument("study", type=Path)
+    for p in (b, v):
+        p.add_argument(
+            "--limit",
+            action="append",
+            default=[],
+            metavar="NAME=VALUE",
+            help=f"raise a bound on the input ({', '.join(Limits.names())}); repeatable",
+        )
     sub.add_parser("schema", help="print the JSON Schema of the study format")
     return parser
 
@@ -61,51 +70,78 @@ class _Progress:
             sys.stderr.flush()
 
 
+def _os_error(exc: OSError) -> str:
+    where = exc.filename or ""
+    what = exc.strerror or str(exc)
+    return f"error: {where}: {what}" if where else f"error: {what}"
+
+
+def _limits(parser: argparse.ArgumentParser, args: argparse.Namespace) -> Limits:
+    try:
+        return DEFAULT.with_settings(args.limit)
+    except ValueError as exc:
+        parser.error(str(exc))
+        raise
+
+
+def _schema() -> int:
+    from pydantic import TypeAdapter
+
+    from reportgen.study import Study
+
+    schema = TypeAdapter(Study).json_schema()
+    schema["$schema"] = "https://json-schema.org/draft/2020-12/schema"
+    schema["title"] = "reportgen study"
+    print(json.dumps(schema, indent=2, ensure_ascii=False))
+    return 0
+
+
+def _build(args: argparse.Namespace, limits: Limits, progress: _Progress) -> int:
+    from reportgen.build import build
+
+    result = build(args.study, args.out, jobs=args.jobs, templates=args.templates, progress=progress, limits=limits)
+    progress.close()
+    if not args.quiet:
+        print(f"wrote {result.out / 'index.html'} ({result.runs} runs, {result.figures} figures)")
+    if result.failed_checks:
+        print(f"{'error' if args.strict else 'warning'}: {len(result.failed_checks)} check(s) failed:", file=sys.stderr)
+        for line in result.failed_checks:
+            print(f"  {line}", file=sys.stderr)
+        return 1 if args.strict else 0
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run the command line; returns the exit status."""
-    args = _parser().parse_args(argv)
-    if args.command == "build" and args.jobs < 1:
-        _parser().error(f"--jobs must be at least 1, got {args.jobs}")
+    parser = _parser()
+    args = parser.parse_args(argv)
     if args.command == "schema":
-        from pydantic import TypeAdapter
-
-        from reportgen.study import Study
-
-        schema = TypeAdapter(Study).json_schema()
-        schema["$schema"] = "https://json-schema.org/draft/2020-12/schema"
-        schema["title"] = "reportgen study"
-        print(json.dumps(schema, indent=2, ensure_ascii=False))
-        return 0
+        return _schema()
+    limits = _limits(parser, args)
+    if args.command == "build" and args.jobs < 1:
+        parser.error(f"--jobs must be at least 1, got {args.jobs}")
+    if args.command == "build" and args.templates is not None and not args.templates.is_dir():
+        parser.error(f"--templates {args.templates}: no such folder")
     progress = _Progress(args.command == "build" and not args.quiet and sys.stderr.isatty())
     try:
         if args.command == "validate":
             from reportgen.build import validate
 
-            loaded = validate(args.study)
+            loaded = validate(args.study, limits)
             print(f"{args.study}: valid ({len(loaded.runs)} runs in {len(loaded.study.chapters)} chapters)")
             return 0
-        from reportgen.build import build
-
-        result = build(args.study, args.out, jobs=args.jobs, templates=args.templates, progress=progress)
-        progress.close()
-        if not args.quiet:
-            print(f"wrote {result.out / 'index.html'} ({result.runs} runs, {result.figures} figures)")
-        if result.failed_checks:
-            print(
-                f"{'error' if args.strict else 'warning'}: {len(result.failed_checks)} check(s) failed:",
-                file=sys.stderr,
-            )
-            for line in result.failed_checks:
-                print(f"  {line}", file=sys.stderr)
-            return 1 if args.strict else 0
-        return 0
+        return _build(args, limits, progress)
     except StudyError as exc:
         progress.close()
         print(exc.report(), file=sys.stderr)
         return 1
+    except KeyboardInterrupt:
+        progress.close()
+        print("interrupted: no report written (an earlier one is as it was)", file=sys.stderr)
+        return 130
     except OSError as exc:
         progress.close()
-        print(f"error: {exc.filename or ''}: {exc.strerror or exc}", file=sys.stderr)
+        print(_os_error(exc), file=sys.stderr)
         return 1
     except Exception as exc:  # a bug: say so in one line; the traceback on request
         progress.close()

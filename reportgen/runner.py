@@ -16,6 +16,7 @@ import numpy as np
 
 from reportgen.analyses import ANALYSES, RunResult, evaluate_checks
 from reportgen.errors import CaseError, Problem, StudyError
+from reportgen.limits import Limits
 from reportgen.study import LoadedStudy, Run, Study
 
 T = TypeVar("T")
@@ -34,22 +35,25 @@ class SerialExecutor(Executor):
         return future
 
 
-def compute_run(run: Run, study: Study) -> RunResult | Failure:
+def compute_run(run: Run, study: Study, limits: Limits) -> RunResult | Failure:
     """Compute one run; a case that cannot be computed returns ``(path in case, message)``."""
     analysis = ANALYSES[run.case.analysis]
     try:
-        with np.errstate(over="ignore", under="ignore"):
-            result = analysis.solve(run, analysis.prepare(run, study))
+        with np.errstate(over="ignore", under="ignore", invalid="ignore"):
+            result = analysis.solve(run, analysis.prepare(run, study, limits))
+        problem = analysis.non_finite(result)
+        if problem is not None:
+            return (), problem
         result.checks = evaluate_checks(run.base.checks, result, run.index)
         return result
     except CaseError as exc:
         return exc.path, str(exc)
 
 
-def prepare_run(run: Run, study: Study) -> Failure | None:
+def prepare_run(run: Run, study: Study, limits: Limits) -> Failure | None:
     """Everything short of solving (system, loads, data files); the failure, if any."""
     try:
-        ANALYSES[run.case.analysis].prepare(run, study)
+        ANALYSES[run.case.analysis].prepare(run, study, limits)
     except CaseError as exc:
         return exc.path, str(exc)
     return None
@@ -66,10 +70,11 @@ def _problem(loaded: LoadedStudy, run: Run, failure: Failure) -> Problem:
 def compute_all(
     loaded: LoadedStudy,
     executor: Executor,
+    limits: Limits,
     progress: Callable[[int, int], None] | None = None,
 ) -> list[RunResult]:
     """Every run's result, in report order; raise :class:`StudyError` naming each failed run."""
-    futures = [executor.submit(compute_run, run, loaded.study) for run in loaded.runs]
+    futures = [executor.submit(compute_run, run, loaded.study, limits) for run in loaded.runs]
     results: list[RunResult] = []
     problems: list[Problem] = []
     for done, (run, future) in enumerate(zip(loaded.runs, futures, strict=True), start=1):
@@ -85,11 +90,11 @@ def compute_all(
     return results
 
 
-def check_all(loaded: LoadedStudy) -> None:
+def check_all(loaded: LoadedStudy, limits: Limits) -> None:
     """Prepare every run without solving (``reportgen validate``); raise :class:`StudyError` listing failures."""
     problems = []
     for run in loaded.runs:
-        failure = prepare_run(run, loaded.study)
+        failure = prepare_run(run, loaded.study, limits)
         if failure is not None:
             problems.append(_problem(loaded, run, failure))
     if problems:

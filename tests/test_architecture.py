@@ -7,6 +7,7 @@ PACKAGE = Path(__file__).resolve().parent.parent / "reportgen"
 # each layer may import only the layers listed before it
 LAYERS = [
     "errors",
+    "limits",
     "dynamics",
     "inputs",
     "study",

@@ -111,8 +111,11 @@ def test_csv_with_header_semicolons_and_errors(tmp_path):
 def test_missing_file_and_unknown_format(tmp_path):
     with pytest.raises(DataFileError, match="no such file"):
         read_table(tmp_path / "none.xlsx")
-    (tmp_path / "x.ods").write_text("")
+    (tmp_path / "x.txt").write_text("")
     with pytest.raises(DataFileError, match="unsupported table format"):
+        read_table(tmp_path / "x.txt")
+    (tmp_path / "x.ods").write_text("")
+    with pytest.raises(DataFileError, match="x.ods: cannot be read as a workbook"):
         read_table(tmp_path / "x.ods")
 
 

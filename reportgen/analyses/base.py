@@ -16,6 +16,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from reportgen.inputs import DataSource
+from reportgen.limits import Limits
 from reportgen.model import SystemModel
 from reportgen.present import ReportTable
 from reportgen.study import AnyCase, Run, Study
@@ -183,8 +184,10 @@ class Analysis:
     kind: ClassVar[str]
     drawers: ClassVar[dict[str, Drawer]] = {}
     captions: ClassVar[dict[str, str]] = {}
+    infinite_allowed: ClassVar[bool] = False
+    """Whether an infinite value is a result (undamped resonance, a rigid mode's period), not an overflow."""
 
-    def prepare(self, run: Run, study: Study) -> Any:
+    def prepare(self, run: Run, study: Study, limits: Limits) -> Any:
         """Everything a run needs before solving: system model, loads, data files read.
 
         ``reportgen validate`` calls this for every run, so every problem found here is found
@@ -195,6 +198,19 @@ class Analysis:
     def solve(self, run: Run, prepared: Any) -> RunResult[Any]:
         """The run's result from what :meth:`prepare` returned."""
         raise NotImplementedError
+
+    def non_finite(self, result: RunResult[Any]) -> str | None:
+        """What is not a number in a result (NaN, or an infinity where none belongs), or None."""
+        axis_name, axis = next(iter(result.columns.items()))
+        for name, values in result.columns.items():
+            bad = np.isnan(values) if self.infinite_allowed else ~np.isfinite(values)
+            if np.any(bad):
+                k = int(np.argmax(bad))
+                return (
+                    f"the result is not a number: {name} = {values[k]} at {axis_name} = {axis[k]:g} (row {k + 1}); "
+                    "the computation overflows double precision: check the magnitudes of the system and the load"
+                )
+        return None
 
     def figures(self, case: AnyCase, results: list[RunResult[Any]]) -> list[FigureKind]:
         """The case's figures in order: ``(kind, run ids drawn)``; by default one per listed plot."""

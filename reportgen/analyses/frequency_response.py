@@ -9,6 +9,7 @@ from matplotlib.figure import Figure
 
 from reportgen.analyses.base import Analysis, ModalSummary, RunResult, system_data
 from reportgen.dynamics import FrequencyResponse, frequency_response
+from reportgen.limits import Limits
 from reportgen.model import SystemModel, case_system
 from reportgen.present import ReportTable, fmt
 from reportgen.study import FrequencyResponseCase, Run, Study
@@ -81,10 +82,11 @@ class FrequencyResponseAnalysis(Analysis):
     """Dynamic amplification and phase against frequency ratio, per damping ratio."""
 
     kind = "frequency_response"
+    infinite_allowed = True
     drawers = {"amplification": _draw_amplification}
     captions = {"amplification": "dynamic amplification factor and phase angle"}
 
-    def prepare(self, run: Run, study: Study) -> SystemModel:
+    def prepare(self, run: Run, study: Study, limits: Limits) -> SystemModel:
         return case_system(run.case)
 
     def solve(self, run: Run, prepared: SystemModel) -> RunResult[FrequencyResponseDetail]:

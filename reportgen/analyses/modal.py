@@ -9,6 +9,7 @@ from matplotlib.figure import Figure
 
 from reportgen.analyses.base import Analysis, ModalSummary, RunResult, system_data
 from reportgen.dynamics import rayleigh_zeta
+from reportgen.limits import Limits
 from reportgen.model import SystemModel, case_system
 from reportgen.present import ReportTable, fmt
 from reportgen.study import ModalCase, Run, Study
@@ -106,13 +107,14 @@ class ModalAnalysis(Analysis):
     """Natural frequencies, shapes, participation and effective masses."""
 
     kind = "modal"
+    infinite_allowed = True
     drawers = {
         "modes": lambda fig, case, results, units: draw_modes(fig, results[0].detail.system),
         "rayleigh": _draw_rayleigh,
     }
     captions = {"modes": "mode shapes", "rayleigh": "Rayleigh damping ratio against frequency"}
 
-    def prepare(self, run: Run, study: Study) -> SystemModel:
+    def prepare(self, run: Run, study: Study, limits: Limits) -> SystemModel:
         return case_system(run.case)
 
     def solve(self, run: Run, prepared: SystemModel) -> RunResult[ModalDetail]:

@@ -12,6 +12,7 @@ from reportgen.analyses.base import Analysis, ModalSummary, Peak, RunResult, pea
 from reportgen.analyses.modal import draw_modes, frequencies_table
 from reportgen.dynamics import MethodError, Response, frequency_response
 from reportgen.errors import CaseError
+from reportgen.limits import Limits
 from reportgen.model import (
     LoadSamples,
     OverlaySeries,
@@ -23,7 +24,6 @@ from reportgen.model import (
 )
 from reportgen.present import ReportTable, fmt
 from reportgen.study import Run, Study, TimeGrid, TimeHistoryCase
-from reportgen.study.base import MAX_SAMPLE_DOFS
 from reportgen.study.document import Units
 from reportgen.study.loadings import FreeLoading, GroundLoading, HarmonicLoading, PerDofLoading, RampLoading
 
@@ -235,27 +235,21 @@ class TimeHistoryAnalysis(Analysis):
     drawers = figs.DRAWERS
     captions = figs.CAPTIONS
 
-    def prepare(self, run: Run, study: Study) -> TimeHistoryInputs:
+    def prepare(self, run: Run, study: Study, limits: Limits) -> TimeHistoryInputs:
         case = run.case
         assert isinstance(case, TimeHistoryCase)
         system = case_system(case)
         n = system.n
         grid = study.time_grid(case)
-        if grid.n * n > MAX_SAMPLE_DOFS:
-            raise CaseError(
-                ("time",),
-                f"{grid.n:,} samples x {n} DoF = {grid.n * n:,} values per quantity; at most "
-                f"{MAX_SAMPLE_DOFS:,} are allowed: use a larger dt or a shorter time span",
-            )
         u0, v0 = _initial(case.initial.u0, n, "u0"), _initial(case.initial.v0, n, "v0")
-        samples = sample_loading(case.loading, grid, n, system.omega_1)
+        samples = sample_loading(case.loading, grid, n, system.omega_1, limits)
         method = _choose_method(case, system, samples)
         if "decomposition" in case.figure_plots and not (method == "closed_form" and _harmonic(case)):
             raise CaseError(
                 ("plots",),
                 "plot 'decomposition' needs a harmonic load solved in closed form (method auto or closed_form)",
             )
-        overlays, sources = read_overlays(case, n)
+        overlays, sources = read_overlays(case, n, limits)
         samples.sources.extend(sources)
         return TimeHistoryInputs(system, grid, samples, u0, v0, method, overlays)
 
@@ -303,6 +297,16 @@ class TimeHistoryAnalysis(Analysis):
             notes=samples.notes,
             sources=samples.sources,
         )
+
+    def non_finite(self, result):
+        found = super().non_finite(result)
+        e = result.detail.energy
+        if found is None and not all(np.all(np.isfinite(x)) for x in (e.kinetic, e.strain, e.dissipated, e.input)):
+            return (
+                "the energy of the response overflows double precision (the response is finite, its square is not): "
+                "check the magnitudes of the system, the load and the initial conditions"
+            )
+        return found
 
     def figures(self, case, results):
         ids = tuple(r.run_id for r in results)

@@ -15,7 +15,8 @@ from pathlib import Path
 
 import numpy as np
 
-from reportgen.inputs.tables import DataFileError
+from reportgen.inputs.files import DataFileError, read_checked
+from reportgen.limits import DEFAULT, Limits
 
 _NEW_STYLE = re.compile(r"NPTS\s*=\s*(\d+)\s*,\s*DT\s*=\s*([-+0-9.Ee]+)", re.IGNORECASE)
 _OLD_STYLE = re.compile(r"^\s*(\d+)\s+([-+0-9.Ee]+)\s+NPTS\s*,\s*DT", re.IGNORECASE)
@@ -53,12 +54,9 @@ class GroundRecord:
         return int(self.accel.size)
 
 
-def read_at2(path: Path) -> GroundRecord:
+def read_at2(path: Path, limits: Limits = DEFAULT) -> GroundRecord:
     """Read a PEER NGA ``.AT2`` file; raise :class:`DataFileError` naming what is wrong."""
-    try:
-        raw = path.read_bytes()
-    except OSError as exc:
-        raise DataFileError(f"{path.name}: cannot be read ({exc.strerror})") from None
+    raw = read_checked(path, limits)
     lines = raw.decode("latin-1").splitlines()
     if len(lines) < 5:
         raise DataFileError(f"{path.name}: too short for a PEER .AT2 file (4 header lines, then data)")
@@ -69,17 +67,25 @@ def read_at2(path: Path) -> GroundRecord:
             f"{path.name}, line 4: expected 'NPTS= n, DT= dt SEC' or 'n dt NPTS, DT', got {header[3].strip()!r}"
         )
     npts, dt = int(match.group(1)), float(match.group(2))
-    if dt <= 0:
-        raise DataFileError(f"{path.name}, line 4: DT must be positive, got {dt}")
+    if not dt > 0 or not np.isfinite(dt):
+        raise DataFileError(f"{path.name}, line 4: DT must be a positive number, got {dt}")
+    if npts > limits.rows:
+        raise DataFileError(f"{path.name}, line 4: " + limits.exceeded("rows", npts, "NPTS"))
     values: list[float] = []
     for number, line in enumerate(lines[4:], start=5):
         for token in line.split():
             try:
-                values.append(float(token))
+                value = float(token)
             except ValueError:
                 raise DataFileError(f"{path.name}, line {number}: {token!r} is not a number") from None
+            if not np.isfinite(value):
+                raise DataFileError(f"{path.name}, line {number}: sample {len(values) + 1} is {token!r}, not finite")
+            values.append(value)
+        if len(values) > npts:
+            break
     if len(values) != npts:
-        raise DataFileError(f"{path.name}: the header gives NPTS = {npts} but the file holds {len(values)} samples")
+        held = f"{len(values)}" if len(values) < npts else "more"
+        raise DataFileError(f"{path.name}: the header gives NPTS = {npts} but the file holds {held} samples")
     units_match = re.search(r"UNITS\s+OF\s+(\S+)", header[2], re.IGNORECASE)
     units = units_match.group(1) if units_match else "?"
     return GroundRecord(np.array(values), dt, units, header, path.name, hashlib.sha256(raw).hexdigest())

@@ -1,9 +1,11 @@
-"""Tables of time and value columns from ``.xlsx`` (openpyxl) or ``.csv`` files.
+"""Tables of time and value columns from workbooks (.xlsx, .xlsm, .xls, .ods) or ``.csv`` files.
 
 A table has an optional header row (the first non-empty row, if any of its cells is not
 a number), then one row per sample. Columns are chosen by header name or 1-based index.
-Formula cells are read through their cached values (what Excel or LibreOffice computed
-when the file was saved); a formula with no cached value is an error, not a zero.
+Workbooks are read by python-calamine; formula cells through their cached values (what
+Excel or LibreOffice computed when the file was saved), and a formula with no cached value
+is an error, not a zero. Numbers are plain decimals (``1.5``, ``-2e-3``): ``1_000`` or
+``1,5`` are refused, not guessed.
 """
 
 from __future__ import annotations
@@ -11,16 +13,22 @@ from __future__ import annotations
 import csv
 import hashlib
 import math
+import re
+from collections.abc import Callable
 from dataclasses import dataclass
+from io import BytesIO
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 from openpyxl.utils import get_column_letter
 
+from reportgen.inputs.files import DataFileError, check_inflated, read_checked
+from reportgen.limits import DEFAULT, Limits
 
-class DataFileError(ValueError):
-    """A data file that cannot be used; the message names file, sheet, row and column."""
+WORKBOOKS = (".xlsx", ".xlsm", ".xls", ".ods")
+"""Workbook formats read by python-calamine (``.xls`` is the only one not a zip archive)."""
+_NUMBER = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?|[+-]?(inf|infinity|nan)", re.IGNORECASE)
 
 
 @dataclass(frozen=True)
@@ -38,6 +46,8 @@ class Table:
     source : str
         ``file`` or ``file [sheet]``, for messages and the report.
     sha256 : str
+    notes : tuple of str
+        How the file was read where it could have been read otherwise (CSV encoding, separator).
     """
 
     time: np.ndarray
@@ -45,6 +55,7 @@ class Table:
     names: tuple[str, ...]
     source: str
     sha256: str
+    notes: tuple[str, ...] = ()
 
 
 def _is_number(value: Any) -> bool:
@@ -52,33 +63,43 @@ def _is_number(value: Any) -> bool:
         return False
     if isinstance(value, int | float):
         return True
-    if isinstance(value, str):
-        try:
-            float(value)
-        except ValueError:
-            return False
-        return True
-    return False
+    return isinstance(value, str) and _NUMBER.fullmatch(value.strip()) is not None
 
 
-def _xlsx_rows(path: Path, sheet: str | None) -> tuple[list[list[Any]], str, Any]:
-    from openpyxl import load_workbook
+@dataclass(frozen=True)
+class _Cells:
+    """A sheet's cells as read: rows (None for empty), its name for messages, how to name a cell."""
 
+    rows: list[list[Any]]
+    source: str
+    cell: Callable[[int, int], str]
+    notes: tuple[str, ...] = ()
+    formula_at: Callable[[int, int], str | None] = lambda r, c: None
+
+
+def _workbook_cells(path: Path, data: bytes, sheet: str | None, limits: Limits) -> _Cells:
+    from python_calamine import CalamineError, CalamineWorkbook
+
+    if path.suffix.lower() != ".xls":
+        check_inflated(data, path.name, limits)
     try:
-        book = load_workbook(path, read_only=True, data_only=True)
-    except Exception as exc:  # openpyxl raises many types for a damaged file
-        raise DataFileError(f"{path.name}: cannot be read as an .xlsx workbook ({exc})") from None
-    try:
-        if sheet is None:
-            ws = book.worksheets[0]
-        elif sheet in book.sheetnames:
-            ws = book[sheet]
-        else:
-            raise DataFileError(f"{path.name}: no sheet {sheet!r} (sheets: {', '.join(book.sheetnames)})")
-        rows = [list(r) for r in ws.iter_rows(values_only=True)]
-        return rows, f"{path.name} [{ws.title}]", ws.title
-    finally:
-        book.close()
+        book = CalamineWorkbook.from_filelike(BytesIO(data))
+        names = book.sheet_names
+        if sheet is not None and sheet not in names:
+            raise DataFileError(f"{path.name}: no sheet {sheet!r} (sheets: {', '.join(names)})")
+        ws = book.get_sheet_by_name(sheet if sheet is not None else names[0])
+        if ws.total_height > limits.rows:
+            raise DataFileError(f"{path.name} [{ws.name}]: " + limits.exceeded("rows", ws.total_height, "rows"))
+        rows = [[None if v == "" else v for v in row] for row in ws.to_python(skip_empty_area=False)]
+    except (CalamineError, IndexError) as exc:
+        raise DataFileError(f"{path.name}: cannot be read as a workbook ({exc})") from None
+    title = ws.name
+    formula_at = (lambda r, c: _formula_at(path, title, r, c)) if path.suffix.lower() in (".xlsx", ".xlsm") else None
+    return _Cells(rows, f"{path.name} [{title}]", _cell_name, formula_at=formula_at or (lambda r, c: None))
+
+
+def _cell_name(r: int, c: int) -> str:
+    return f"cell {get_column_letter(c)}{r}"
 
 
 def _formula_at(path: Path, sheet_title: str, row: int, col: int) -> str | None:
@@ -95,50 +116,52 @@ def _formula_at(path: Path, sheet_title: str, row: int, col: int) -> str | None:
     return None
 
 
-def _csv_rows(path: Path) -> list[list[Any]]:
+def _csv_cells(path: Path, data: bytes, limits: Limits) -> _Cells:
+    notes = []
+    if data.startswith(b"\xef\xbb\xbf"):
+        notes.append("read as UTF-8 with a byte-order mark")
     try:
-        text = path.read_text(encoding="utf-8-sig")
+        text = data.decode("utf-8-sig")
     except UnicodeDecodeError:
-        text = path.read_text(encoding="latin-1")
-    except OSError as exc:
-        raise DataFileError(f"{path.name}: cannot be read ({exc.strerror})") from None
+        text = data.decode("latin-1")
+        notes.append("not UTF-8: read as Latin-1")
+    lines = text.splitlines()
+    if len(lines) > limits.rows + 1:
+        raise DataFileError(f"{path.name}: " + limits.exceeded("rows", len(lines), "lines"))
     try:
-        dialect = csv.Sniffer().sniff(text[:4096], delimiters=",;\t")
+        dialect = csv.Sniffer().sniff("\n".join(lines[:50]), delimiters=",;\t")
     except csv.Error:
         dialect = csv.excel
-    return [[cell.strip() if cell.strip() else None for cell in row] for row in csv.reader(text.splitlines(), dialect)]
+    if dialect.delimiter != ",":
+        notes.append("fields separated by " + ("tabs" if dialect.delimiter == "\t" else f"'{dialect.delimiter}'"))
+    rows = [[cell.strip() if cell.strip() else None for cell in row] for row in csv.reader(lines, dialect)]
+    return _Cells(rows, path.name, lambda r, c: f"line {r}, column {c}", tuple(notes))
 
 
-def read_table(path: Path, sheet: str | None = None, columns: list[str | int] | None = None) -> Table:
-    """Read a time column and value column(s) from ``path`` (.xlsx or .csv)."""
-    if not path.exists():
-        raise DataFileError(f"{path}: no such file")
+def _cells(path: Path, data: bytes, sheet: str | None, limits: Limits) -> _Cells:
     suffix = path.suffix.lower()
-    sheet_title = None
-    if suffix in (".xlsx", ".xlsm"):
-        rows, source, sheet_title = _xlsx_rows(path, sheet)
-        cell = lambda r, c: f"cell {get_column_letter(c)}{r}"  # noqa: E731
-    elif suffix == ".csv":
+    if suffix in WORKBOOKS:
+        return _workbook_cells(path, data, sheet, limits)
+    if suffix == ".csv":
         if sheet is not None:
             raise DataFileError(f"{path.name}: a CSV file has no sheets (remove sheet: {sheet!r})")
-        rows, source = _csv_rows(path), path.name
-        cell = lambda r, c: f"line {r}, column {c}"  # noqa: E731
-    else:
-        raise DataFileError(f"{path.name}: unsupported table format {suffix!r} (use .xlsx or .csv)")
-    digest = hashlib.sha256(path.read_bytes()).hexdigest()
-    # drop leading and trailing empty rows, keep the 1-based row numbers
-    numbered = [(i, r) for i, r in enumerate(rows, start=1) if any(v is not None for v in r)]
-    if not numbered:
-        raise DataFileError(f"{source}: the table is empty")
+        return _csv_cells(path, data, limits)
+    raise DataFileError(f"{path.name}: unsupported table format {suffix!r} (use .xlsx, .xlsm, .xls, .ods or .csv)")
+
+
+def _columns(
+    cells: _Cells, numbered: list[tuple[int, list[Any]]], columns: list[str | int] | None
+) -> tuple[list[str | None] | None, list[int], list[tuple[int, list[Any]]]]:
+    """The header (if any), the 1-based indices of the chosen columns, and the data rows."""
+    source = cells.source
     first_row, first = numbered[0]
     header = None
     if any(v is not None and not _is_number(v) for v in first):
         header = [None if v is None else str(v).strip() for v in first]
         numbered = numbered[1:]
     width = max(len(r) for _, r in numbered) if numbered else len(first)
-    chosen = columns if columns is not None else [1, 2]
     indices: list[int] = []
-    for spec in chosen:
+    for spec in columns if columns is not None else [1, 2]:
         if isinstance(spec, int):
             if spec > width:
                 raise DataFileError(f"{source}: column {spec} is past the last column ({width})")
@@ -150,33 +173,52 @@ def read_table(path: Path, sheet: str | None = None, columns: list[str | int] | 
             indices.append(header.index(spec) + 1)
     if len(numbered) < 2:
         raise DataFileError(f"{source}: needs at least two rows of data, found {len(numbered)}")
+    return header, indices, numbered
+
+
+def _numbers(cells: _Cells, numbered: list[tuple[int, list[Any]]], indices: list[int]) -> np.ndarray:
     data = np.empty((len(numbered), len(indices)))
     for i, (r, row) in enumerate(numbered):
         for j, c in enumerate(indices):
             value = row[c - 1] if c - 1 < len(row) else None
+            where = f"{cells.source}, {cells.cell(r, c)}"
             if value is None:
-                formula = _formula_at(path, sheet_title, r, c) if sheet_title is not None else None
+                formula = cells.formula_at(r, c)
                 if formula:
                     raise DataFileError(
-                        f"{source}, {cell(r, c)}: formula {formula} has no cached value "
+                        f"{where}: formula {formula} has no cached value "
                         "(open and save the file in Excel or LibreOffice so that its value is stored)"
                     )
-                raise DataFileError(f"{source}, {cell(r, c)}: empty cell in the data")
+                raise DataFileError(f"{where}: empty cell in the data")
             if not _is_number(value):
-                raise DataFileError(f"{source}, {cell(r, c)}: {value!r} is not a number")
+                raise DataFileError(f"{where}: {value!r} is not a number")
             number = float(value)
             if not math.isfinite(number):
-                raise DataFileError(f"{source}, {cell(r, c)}: {value!r} is not a finite number")
+                raise DataFileError(f"{where}: {value!r} is not a finite number")
             data[i, j] = number
+    return data
+
+
+def read_table(
+    path: Path, sheet: str | None = None, columns: list[str | int] | None = None, limits: Limits = DEFAULT
+) -> Table:
+    """Read a time column and value column(s) from ``path`` (a workbook or .csv)."""
+    raw = read_checked(path, limits)
+    cells = _cells(path, raw, sheet, limits)
+    # drop leading and trailing empty rows, keep the 1-based row numbers
+    numbered = [(i, r) for i, r in enumerate(cells.rows, start=1) if any(v is not None for v in r)]
+    if not numbered:
+        raise DataFileError(f"{cells.source}: the table is empty")
+    header, indices, numbered = _columns(cells, numbered, columns)
+    data = _numbers(cells, numbered, indices)
     time = data[:, 0]
     steps = np.diff(time)
     if np.any(steps <= 0):
         k = int(np.argmax(steps <= 0))
-        r = numbered[k + 1][0]
-        raise DataFileError(
-            f"{source}, {cell(r, indices[0])}: time must increase strictly ({time[k + 1]:g} follows {time[k]:g})"
-        )
+        where = f"{cells.source}, {cells.cell(numbered[k + 1][0], indices[0])}"
+        raise DataFileError(f"{where}: time must increase strictly ({time[k + 1]:g} follows {time[k]:g})")
     names = tuple(
         (header[c - 1] if header and c - 1 < len(header) and header[c - 1] else f"column {c}") for c in indices[1:]
     )
-    return Table(time, data[:, 1:], names, source, digest)
+    digest = hashlib.sha256(raw).hexdigest()
+    return Table(time, data[:, 1:], names, cells.source, digest, cells.notes)

@@ -1,7 +1,8 @@
 """Markdown with LaTeX math, to HTML with MathML (offline) or kept as GitHub Markdown.
 
 Markdown is parsed by markdown-it-py (CommonMark with tables; raw HTML in a study is
-escaped, never passed through), ``$...$`` and ``$$...$$`` by its dollarmath plugin, and
+escaped, never passed through; links and images only to files beside the report or ``#``
+anchors, so the report fetches nothing), ``$...$`` and ``$$...$$`` by its dollarmath plugin, and
 the math converted to MathML at build time by latex2mathml, so the HTML needs neither
 JavaScript nor a network. Display equations are numbered ``(chapter.n)``.
 
@@ -21,6 +22,48 @@ from markdown_it import MarkdownIt
 from mdit_py_plugins.dollarmath import dollarmath_plugin
 
 REFERENCE = re.compile(r"@(fig|sec|tab):([a-z0-9]+(?:-[a-z0-9]+)*)(?::(\d+))?")
+# a URL that names a scheme (https:, javascript:, data:) or a host (//host): not allowed in an offline report
+_REMOTE = re.compile(r"\s*<?\s*([a-zA-Z][a-zA-Z0-9+.\-]*:|[\\/]{2})")
+_URL_ATTRIBUTE = re.compile(r"""\s(?:href|xlink:href|src|action|on[a-z]+)\s*=\s*("[^"]*"|'[^']*')""", re.IGNORECASE)
+_HREF_MACRO = re.compile(r"\\href\s*\{[^{}]*\}")
+# pieces of Markdown left as written: fenced code, inline code, display and inline math
+_VERBATIM = re.compile(r"(^(`{3,}|~{3,})[^\n]*\n.*?^\2[ \t]*$|`+[^`]*`+|\$\$.*?\$\$|\$[^$\n]+\$)", re.M | re.S)
+_TAG_START = re.compile(r"<(?=[a-zA-Z/!?])")
+_REMOTE_LINK = re.compile(r"(\]\()(?=" + _REMOTE.pattern + ")")
+_REMOTE_DEFINITION = re.compile(r"^(\s{0,3})\[(?=[^\]]+\]:" + _REMOTE.pattern + ")", re.M)
+
+
+def local_url(url: str) -> bool:
+    """Whether ``url`` stays inside the report: a relative path or a ``#`` anchor."""
+    return _REMOTE.match(url) is None
+
+
+def safe_mathml(mathml: str) -> str:
+    """MathML without the attributes that carry a URL or a script (``\\href`` makes ``href``)."""
+    return _URL_ATTRIBUTE.sub("", mathml)
+
+
+def _neutralise(text: str) -> str:
+    """Prose of Markdown made inert: raw HTML escaped, links and images to other hosts left as text."""
+    text = _TAG_START.sub("&lt;", text)
+    text = _REMOTE_LINK.sub(r"]\\(", text)
+    return _REMOTE_DEFINITION.sub(r"\1\\[", text)
+
+
+def safe_markdown(text: str) -> str:
+    """Markdown for report.md that no renderer turns into a script or a network fetch.
+
+    Code and math are kept as written (``\\href`` removed from math); elsewhere an HTML tag is
+    escaped and a link or image that leaves the report is shown as its text.
+    """
+    out, last = [], 0
+    for match in _VERBATIM.finditer(text):
+        out.append(_neutralise(text[last : match.start()]))
+        piece = match.group(0)
+        out.append(_HREF_MACRO.sub("", piece) if piece.startswith("$") else piece)
+        last = match.end()
+    out.append(_neutralise(text[last:]))
+    return "".join(out)
 
 
 class MarkupError(ValueError):
@@ -57,11 +100,12 @@ class MarkdownRenderer:
             .enable("table")
             .use(dollarmath_plugin, renderer=self._math, allow_digits=False, allow_labels=False)
         )
+        self._md.validateLink = local_url
 
     def _math(self, latex: str, options: dict[str, object]) -> str:
         display = bool(options.get("display_mode"))
         try:
-            mathml = latex_to_mathml(latex.strip(), display="block" if display else "inline")
+            mathml = safe_mathml(latex_to_mathml(latex.strip(), display="block" if display else "inline"))
         except Exception as exc:  # latex2mathml raises several types for bad input
             raise MarkupError(f"math ${latex.strip()}$ cannot be converted to MathML ({exc})") from None
         if not display:
@@ -94,12 +138,12 @@ class MarkdownRenderer:
         """Markdown with cross-references resolved (math stays ``$...$`` for GitHub)."""
         if not text:
             return ""
-        return self.resolve(text).strip() + "\n"
+        return safe_markdown(self.resolve(text)).strip() + "\n"
 
     @staticmethod
     def latex_html(latex: str, display: bool = True) -> str:
         """One LaTeX formula as MathML."""
-        return latex_to_mathml(latex, display="block" if display else "inline")
+        return safe_mathml(latex_to_mathml(latex, display="block" if display else "inline"))
 
 
 def escape_markdown(text: object) -> str:

@@ -10,7 +10,7 @@ from reportgen.study.cases import (
 )
 from reportgen.study.document import Study, TimeGrid
 from reportgen.study.loader import LoadedStudy, format_path, load_study
-from reportgen.study.sweep import Run
+from reportgen.study.run import Run
 
 __all__ = [
     "AnyCase",

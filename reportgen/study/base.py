@@ -11,10 +11,6 @@ PositiveFloat = Annotated[float, Field(gt=0)]
 NonNegativeFloat = Annotated[float, Field(ge=0)]
 Slug = Annotated[str, Field(pattern=r"^[a-z0-9]+(-[a-z0-9]+)*$", min_length=1, max_length=80)]
 
-#: the most samples one run may have, and the most samples times degrees of freedom
-MAX_SAMPLES = 2_000_000
-MAX_SAMPLE_DOFS = 20_000_000
-
 
 def _against_study_folder(value: Path, info: ValidationInfo) -> Path:
     if str(value) in ("", "."):

@@ -3,12 +3,13 @@
 from __future__ import annotations
 
 import datetime
+import math
 from dataclasses import dataclass
 from typing import Annotated, Literal
 
 from pydantic import BeforeValidator, Field, model_validator
 
-from reportgen.study.base import MAX_SAMPLES, StudyModel
+from reportgen.study.base import StudyModel
 from reportgen.study.cases import Case, TimeHistoryCase, TimeSpec
 
 
@@ -136,11 +137,13 @@ class Study(StudyModel):
         start, end, dt = merged["start"], merged["end"], merged["dt"]
         if end <= start:
             raise ValueError(f"{where}: end ({end:g}) must be greater than start ({start:g})")
-        n = round((end - start) / dt) + 1
-        if n > MAX_SAMPLES:
+        steps = (end - start) / dt
+        n = round(steps) + 1
+        if abs(steps - round(steps)) > 1e-9 * max(1.0, steps):
+            lower, upper = start + math.floor(steps) * dt, start + math.ceil(steps) * dt
             raise ValueError(
-                f"{where}: the time grid has {n:,} samples ((end - start)/dt + 1); at most {MAX_SAMPLES:,} "
-                "are allowed: use a larger dt or a shorter time span"
+                f"{where}: end - start = {end - start:g} is not a whole number of steps dt = {dt:g} "
+                f"({steps:.6g} steps); end at {lower:.12g} or {upper:.12g}, or choose a dt that divides the span"
             )
         if n < 2:
             raise ValueError(f"{where}: the time grid needs at least two samples")

@@ -16,9 +16,11 @@ import yaml
 from pydantic import ValidationError
 
 from reportgen.errors import Problem, StudyError
+from reportgen.limits import DEFAULT, Limits
 from reportgen.study.document import Study
+from reportgen.study.run import Run
 from reportgen.study.source import PathKey, StudySource, format_path, validation_problems
-from reportgen.study.sweep import Run, expand_runs
+from reportgen.study.sweep import expand_runs
 
 __all__ = ["LoadedStudy", "format_path", "load_study", "read_source"]
 
@@ -44,7 +46,24 @@ def _refuse(src: StudySource, node: yaml.Node, path: PathKey, message: str) -> S
     return StudyError([Problem(str(src.path), node.start_mark.line + 1, format_path(path), message)])
 
 
-def _convert(node: yaml.Node, loader: yaml.SafeLoader, path: PathKey, src: StudySource) -> Any:
+class _Budget:
+    """Counts the values converted, so that YAML aliases cannot expand a small file without bound."""
+
+    def __init__(self, limits: Limits):
+        self.limits = limits
+        self.values = 0
+
+    def spend(self, src: StudySource, node: yaml.Node, path: PathKey) -> None:
+        self.values += 1
+        if self.values > self.limits.yaml_values:
+            what = "values in the study once its YAML aliases are expanded"
+            raise _refuse(src, node, path, self.limits.exceeded("yaml_values", self.values, what))
+        if len(path) > self.limits.yaml_depth:
+            raise _refuse(src, node, path, self.limits.exceeded("yaml_depth", len(path), "the nesting depth"))
+
+
+def _convert(node: yaml.Node, loader: yaml.SafeLoader, path: PathKey, src: StudySource, budget: _Budget) -> Any:
+    budget.spend(src, node, path)
     src.lines.setdefault(path, node.start_mark.line + 1)
     if isinstance(node, yaml.MappingNode | yaml.SequenceNode) and node.tag not in _PLAIN_TAGS:
         raise _refuse(
@@ -57,28 +76,37 @@ def _convert(node: yaml.Node, loader: yaml.SafeLoader, path: PathKey, src: Study
         loader.flatten_mapping(node)
         out: dict[Any, Any] = {}
         for key_node, value_node in node.value:
-            key = _convert(key_node, loader, (*path, "<key>"), src)
+            key = _convert(key_node, loader, (*path, "<key>"), src, budget)
             if not isinstance(key, str | int) or isinstance(key, bool):
                 raise _refuse(src, key_node, path, f"keys must be text or whole numbers, got {key!r}")
             if key in out:
                 raise _refuse(src, key_node, (*path, key), "duplicate key (a YAML mapping may name a key once)")
             src.lines[(*path, key)] = key_node.start_mark.line + 1
-            out[key] = _convert(value_node, loader, (*path, key), src)
+            out[key] = _convert(value_node, loader, (*path, key), src, budget)
         src.lines.pop((*path, "<key>"), None)
         return out
     if isinstance(node, yaml.SequenceNode):
-        return [_convert(item, loader, (*path, i), src) for i, item in enumerate(node.value)]
+        return [_convert(item, loader, (*path, i), src, budget) for i, item in enumerate(node.value)]
     return loader.construct_object(node, deep=True)
 
 
-def read_source(path: Path) -> StudySource:
-    """Read and parse the YAML of a study file (no validation of its content)."""
+def _read_bytes(path: Path, limits: Limits) -> bytes:
     try:
-        raw = path.read_bytes()
+        size = path.stat().st_size
+        if not path.is_file():
+            raise StudyError([Problem(str(path), None, "", "not a regular file (a study must be a YAML file)")])
+        if size > limits.study_bytes:
+            raise StudyError([Problem(str(path), None, "", limits.exceeded("study_bytes", size, "the file's size"))])
+        return path.read_bytes()
     except FileNotFoundError:
         raise StudyError([Problem(str(path), None, "", "no such file")]) from None
     except OSError as exc:
         raise StudyError([Problem(str(path), None, "", f"cannot be read: {exc.strerror}")]) from None
+
+
+def read_source(path: Path, limits: Limits = DEFAULT) -> StudySource:
+    """Read and parse the YAML of a study file (no validation of its content)."""
+    raw = _read_bytes(path, limits)
     src = StudySource(path, None, sha256=hashlib.sha256(raw).hexdigest())
     try:
         text = raw.decode("utf-8")
@@ -86,12 +114,13 @@ def read_source(path: Path) -> StudySource:
         raise StudyError(
             [Problem(str(path), None, "", f"is not UTF-8 text ({exc.reason} at byte {exc.start})")]
         ) from None
-    loader = yaml.SafeLoader(text)
+    loader = None
     try:
+        loader = yaml.SafeLoader(text)
         node = loader.get_single_node()
         if node is None:
             raise StudyError([Problem(str(path), None, "", "the file is empty")])
-        src.data = _convert(node, loader, (), src)
+        src.data = _convert(node, loader, (), src, _Budget(limits))
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         line = mark.line + 1 if mark is not None else None
@@ -100,20 +129,39 @@ def read_source(path: Path) -> StudySource:
             what = f"{what} (YAML tags that construct objects are not allowed)"
         raise StudyError([Problem(str(path), line, "", f"YAML error: {what}")]) from None
     except yaml.YAMLError as exc:
-        raise StudyError([Problem(str(path), None, "", f"YAML error: {exc}")]) from None
+        raise StudyError(
+            [Problem(str(path), _reader_line(text, exc), "", f"YAML error: {_reader_text(exc)}")]
+        ) from None
+    except RecursionError:
+        message = f"YAML error: nested too deeply to be read (the limit yaml_depth is {limits.yaml_depth})"
+        raise StudyError([Problem(str(path), None, "", message)]) from None
     finally:
-        loader.dispose()
+        if loader is not None:
+            loader.dispose()
     if not isinstance(src.data, dict):
         raise StudyError([Problem(str(path), 1, "", "a study file is a mapping of keys (title, chapters, ...)")])
     return src
 
 
-def load_study(path: str | Path) -> LoadedStudy:
+def _reader_line(text: str, exc: yaml.YAMLError) -> int | None:
+    position = getattr(exc, "position", None)
+    return None if position is None else text.count("\n", 0, position) + 1
+
+
+def _reader_text(exc: yaml.YAMLError) -> str:
+    """A reader error (control character, NUL byte) said plainly."""
+    character = getattr(exc, "character", None)
+    if character is not None:
+        return f"the character {character!r} (U+{ord(character):04X}) is not allowed in a YAML file"
+    return str(exc)
+
+
+def load_study(path: str | Path, limits: Limits = DEFAULT) -> LoadedStudy:
     """Read, validate and expand a study file; raise :class:`StudyError` listing every problem."""
-    src = read_source(Path(path))
+    src = read_source(Path(path), limits)
     try:
         study = Study.model_validate(src.data, context={"base_dir": src.path.parent})
     except ValidationError as exc:
         raise StudyError(validation_problems(exc, src)) from None
-    runs = expand_runs(study, src)
+    runs = expand_runs(study, src, limits)
     return LoadedStudy(src, study, runs)

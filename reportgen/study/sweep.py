@@ -8,52 +8,20 @@ in the sweep list (``chapters[0].cases[1].sweep.system.zeta[2]``).
 from __future__ import annotations
 
 import copy
-from dataclasses import dataclass
 from typing import Any
 
 from pydantic import BaseModel, TypeAdapter, ValidationError
 
 from reportgen.errors import Problem, StudyError
+from reportgen.limits import DEFAULT, Limits
 from reportgen.study.cases import AnyCase, Case, TimeHistoryCase
 from reportgen.study.document import Study
+from reportgen.study.run import Run
+from reportgen.study.sizes import size_problems
 from reportgen.study.source import StudySource, data_path, error_message, format_path
 
 _CASE = TypeAdapter(Case)
 _SWEEP_KEYS = ("sweep", "sweep_mode", "labels", "checks")
-
-
-@dataclass(frozen=True)
-class Run:
-    """One computation: a case with one set of swept values.
-
-    Attributes
-    ----------
-    id : str
-        ``<case-id>`` without a sweep, ``<case-id>-<k>`` (k from 1) with one.
-    chapter : int
-        1-based chapter number.
-    case_index : int
-        0-based position of the case in its chapter.
-    index : int
-        1-based position in the sweep (1 without a sweep).
-    params : dict
-        The swept values of this run, by dotted path.
-    label : str
-        Legend label.
-    case : AnyCase
-        The case with the swept values applied.
-    base : AnyCase
-        The case as written (with its ``sweep``).
-    """
-
-    id: str
-    chapter: int
-    case_index: int
-    index: int
-    params: dict[str, Any]
-    label: str
-    case: AnyCase
-    base: AnyCase
 
 
 def _segments(path: str) -> list[str | int]:
@@ -118,10 +86,23 @@ def _label(params: dict[str, Any]) -> str:
     )
 
 
-def expand_runs(study: Study, src: StudySource) -> list[Run]:
+def _run_count_problems(study: Study, src: StudySource, limits: Limits) -> list[Problem]:
+    """Refuse a study whose sweeps make more runs than ``limits.runs``, before any run is made."""
+    counts = [(i, j, case.run_count) for i, ch in enumerate(study.chapters) for j, case in enumerate(ch.cases)]
+    total = sum(n for _, _, n in counts)
+    if total <= limits.runs:
+        return []
+    i, j, n = max(counts, key=lambda c: c[2])
+    message = limits.exceeded("runs", total, "the number of runs of the study") + f"; this case makes {n:,}"
+    return [src.problem(("chapters", i, "cases", j, "sweep"), message)]
+
+
+def expand_runs(study: Study, src: StudySource, limits: Limits = DEFAULT) -> list[Run]:
     """Every run of every case, in report order; raise :class:`StudyError` with all problems."""
     runs: list[Run] = []
-    problems: list[Problem] = []
+    problems: list[Problem] = _run_count_problems(study, src, limits)
+    if problems:
+        raise StudyError(problems)
     for i, chapter in enumerate(study.chapters):
         for j, case in enumerate(chapter.cases):
             prefix = ("chapters", i, "cases", j)
@@ -150,9 +131,25 @@ def expand_runs(study: Study, src: StudySource) -> list[Run]:
                     continue
                 label = case.labels[k - 1] if case.labels else _label(params)
                 runs.append(Run(f"{case.id}-{k}", i + 1, j, k, params, label, run_case, case))
+    problems.extend(_clashes(runs, src))
+    problems.extend(size_problems(study, runs, src, limits))
     if problems:
         raise StudyError(problems)
     return runs
+
+
+def _clashes(runs: list[Run], src: StudySource) -> list[Problem]:
+    """Runs whose ids collide (a case ``a-1`` beside the first run of a swept case ``a``)."""
+    first: dict[str, Run] = {}
+    problems = []
+    for run in runs:
+        other = first.setdefault(run.id, run)
+        if other is not run:
+            where = ("chapters", run.chapter - 1, "cases", run.case_index, "id")
+            earlier = f"chapters[{other.chapter - 1}].cases[{other.case_index}]"
+            what = f"run {other.index} of the swept case {other.base.id!r}" if other.params else f"the case {earlier}"
+            problems.append(src.problem(where, f"run id {run.id!r} is already the id of {what}; rename one"))
+    return problems
 
 
 def _run_problems(

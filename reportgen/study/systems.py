@@ -101,6 +101,11 @@ class SdofSystem(StudyModel):
             raise ValueError("give at most one of c or zeta")
         return self
 
+    @property
+    def dof(self) -> int:
+        """Number of degrees of freedom (one)."""
+        return 1
+
 
 class MdofSystem(StudyModel):
     """Many degrees of freedom given by their matrices."""
@@ -113,6 +118,11 @@ class MdofSystem(StudyModel):
     """Square, symmetric stiffness matrix."""
     damping: Damping = NoDamping(type="none")
     """Damping model (default none)."""
+
+    @property
+    def dof(self) -> int:
+        """Number of degrees of freedom."""
+        return len(self.M)
 
 
 class ChainSystem(StudyModel):
@@ -141,6 +151,11 @@ class ChainSystem(StudyModel):
                 raise ValueError("give either dampers or damping, not both")
         return self
 
+    @property
+    def dof(self) -> int:
+        """Number of degrees of freedom."""
+        return len(self.masses)
+
 
 class ShearBuildingSystem(StudyModel):
     """A fixed-base shear building, storey 1 at the base."""
@@ -161,6 +176,11 @@ class ShearBuildingSystem(StudyModel):
                 f"stiffnesses needs one value per storey ({len(self.masses)}), got {len(self.stiffnesses)}"
             )
         return self
+
+    @property
+    def dof(self) -> int:
+        """Number of degrees of freedom."""
+        return len(self.masses)
 
 
 System = Annotated[
