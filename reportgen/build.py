@@ -24,9 +24,10 @@ from reportgen.output import (
 )
 from reportgen.report.figures import FigurePlan, plan_figures, render_figure
 from reportgen.report.markup import MarkupError
+from reportgen.report.numbering import markup_problems, number_report
 from reportgen.report.templates import render_html, render_markdown, template_dirs, theory_dir
 from reportgen.report.view import build_view
-from reportgen.runner import SerialExecutor, check_all, compute_all, group_by_case
+from reportgen.runner import SerialExecutor, compute_all, group_by_case, preparation_problems
 from reportgen.study import LoadedStudy, load_study
 
 Progress = Callable[[str, int, int], None]
@@ -80,9 +81,8 @@ def _draw_all(
 ) -> tuple[list[FigurePlan], dict[str, bytes]]:
     study = loaded.study
     cases = {case.id: case for ch in study.chapters for case in ch.cases}
-    chapters = [(ci, [(case, grouped[case.id]) for case in ch.cases]) for ci, ch in enumerate(study.chapters, 1)]
     fmt = study.output.figures
-    plans = plan_figures(chapters, fmt)
+    plans = plan_figures(loaded)
     futures = [
         executor.submit(render_figure, p, cases[p.case_id], grouped[p.case_id], study.units, fmt, study.output.dpi)
         for p in plans
@@ -162,6 +162,9 @@ def build(
     loaded = load_study(study_path, limits)
     out_dir = Path(out) if out is not None else Path("build") / Path(study_path).stem
     check_replaceable(out_dir, [loaded.source.path, *data_files(loaded)])
+    problems = _text_problems(loaded, templates)
+    if problems:
+        raise StudyError(problems)
     with _executor(jobs) as executor:
         counter = (lambda d, n: progress("runs computed", d, n)) if progress else None
         results = compute_all(loaded, executor, limits, counter)
@@ -173,8 +176,17 @@ def build(
     return BuildOutput(out_dir, len(results), len(plans), _failed_checks(results))
 
 
-def validate(study_path: str | Path, limits: Limits = DEFAULT) -> LoadedStudy:
-    """Load and check a study, and prepare every run (systems, loads, data files) without solving."""
+def _text_problems(loaded: LoadedStudy, templates: Path | None) -> list[Problem]:
+    return markup_problems(loaded, number_report(loaded, plan_figures(loaded)), theory_dir(template_dirs(templates)))
+
+
+def validate(study_path: str | Path, limits: Limits = DEFAULT, templates: Path | None = None) -> LoadedStudy:
+    """Every check ``build`` makes short of solving: the study, every run's preparation, every text.
+
+    Raises :class:`StudyError` listing all problems found.
+    """
     loaded = load_study(study_path, limits)
-    check_all(loaded, limits)
+    problems = preparation_problems(loaded, limits) + _text_problems(loaded, templates)
+    if problems:
+        raise StudyError(problems)
     return loaded

@@ -30,16 +30,16 @@ def _parser() -> argparse.ArgumentParser:
     b.add_argument(
         "--strict", action="store_true", help="exit 1 when a check of the study fails (the report is still written)"
     )
-    b.add_argument(
-        "--templates",
-        type=Path,
-        default=None,
-        metavar="DIR",
-        help="templates that override the shipped ones (same layout: html/, markdown/, theory/)",
-    )
     v = sub.add_parser("validate", help="check a study file without computing")
     v.add_argument("study", type=Path)
     for p in (b, v):
+        p.add_argument(
+            "--templates",
+            type=Path,
+            default=None,
+            metavar="DIR",
+            help="templates that override the shipped ones (same layout: html/, markdown/, theory/)",
+        )
         p.add_argument(
             "--limit",
             action="append",
@@ -120,14 +120,14 @@ def main(argv: list[str] | None = None) -> int:
     limits = _limits(parser, args)
     if args.command == "build" and args.jobs < 1:
         parser.error(f"--jobs must be at least 1, got {args.jobs}")
-    if args.command == "build" and args.templates is not None and not args.templates.is_dir():
+    if args.templates is not None and not args.templates.is_dir():
         parser.error(f"--templates {args.templates}: no such folder")
     progress = _Progress(args.command == "build" and not args.quiet and sys.stderr.isatty())
     try:
         if args.command == "validate":
             from reportgen.build import validate
 
-            loaded = validate(args.study, limits)
+            loaded = validate(args.study, limits, args.templates)
             print(f"{args.study}: valid ({len(loaded.runs)} runs in {len(loaded.study.chapters)} chapters)")
             return 0
         return _build(args, limits, progress)

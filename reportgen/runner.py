@@ -14,7 +14,7 @@ from typing import Any, TypeVar
 
 import numpy as np
 
-from reportgen.analyses import ANALYSES, RunResult, evaluate_checks
+from reportgen.analyses import ANALYSES, RunResult, check_quantities, evaluate_checks
 from reportgen.errors import CaseError, Problem, StudyError
 from reportgen.limits import Limits
 from reportgen.study import LoadedStudy, Run, Study
@@ -51,9 +51,11 @@ def compute_run(run: Run, study: Study, limits: Limits) -> RunResult | Failure:
 
 
 def prepare_run(run: Run, study: Study, limits: Limits) -> Failure | None:
-    """Everything short of solving (system, loads, data files); the failure, if any."""
+    """Everything short of solving (system, loads, data files, checked quantities); the failure, if any."""
+    analysis = ANALYSES[run.case.analysis]
     try:
-        ANALYSES[run.case.analysis].prepare(run, study, limits)
+        prepared = analysis.prepare(run, study, limits)
+        check_quantities(run.base.checks, analysis.column_names(run, prepared), run.index)
     except CaseError as exc:
         return exc.path, str(exc)
     return None
@@ -90,15 +92,10 @@ def compute_all(
     return results
 
 
-def check_all(loaded: LoadedStudy, limits: Limits) -> None:
-    """Prepare every run without solving (``reportgen validate``); raise :class:`StudyError` listing failures."""
-    problems = []
-    for run in loaded.runs:
-        failure = prepare_run(run, loaded.study, limits)
-        if failure is not None:
-            problems.append(_problem(loaded, run, failure))
-    if problems:
-        raise StudyError(problems)
+def preparation_problems(loaded: LoadedStudy, limits: Limits) -> list[Problem]:
+    """Prepare every run without solving (``reportgen validate``): one problem per run that fails."""
+    failures = [(run, prepare_run(run, loaded.study, limits)) for run in loaded.runs]
+    return [_problem(loaded, run, failure) for run, failure in failures if failure is not None]
 
 
 def group_by_case(results: Iterable[RunResult]) -> dict[str, list[RunResult]]:

@@ -5,7 +5,7 @@ subclass of :class:`Analysis`, one line in :data:`ANALYSES`, and its theory text
 """
 
 from reportgen.analyses.base import Analysis, CheckRow, ModalSummary, Peak, RunResult, peak_of
-from reportgen.analyses.checks import check_table, evaluate_checks
+from reportgen.analyses.checks import check_quantities, check_table, evaluate_checks
 from reportgen.analyses.frequency_response import FrequencyResponseAnalysis
 from reportgen.analyses.modal import ModalAnalysis
 from reportgen.analyses.response_spectrum import ResponseSpectrumAnalysis
@@ -31,6 +31,7 @@ __all__ = [
     "ModalSummary",
     "Peak",
     "RunResult",
+    "check_quantities",
     "check_table",
     "evaluate_checks",
     "peak_of",

@@ -199,6 +199,10 @@ class Analysis:
         """The run's result from what :meth:`prepare` returned."""
         raise NotImplementedError
 
+    def column_names(self, run: Run, prepared: Any) -> list[str]:
+        """The names of the run's data columns (its CSV header), known before solving."""
+        raise NotImplementedError
+
     def non_finite(self, result: RunResult[Any]) -> str | None:
         """What is not a number in a result (NaN, or an infinity where none belongs), or None."""
         axis_name, axis = next(iter(result.columns.items()))
@@ -212,9 +216,15 @@ class Analysis:
                 )
         return None
 
-    def figures(self, case: AnyCase, results: list[RunResult[Any]]) -> list[FigureKind]:
-        """The case's figures in order: ``(kind, run ids drawn)``; by default one per listed plot."""
-        ids = tuple(r.run_id for r in results)
+    table_count: ClassVar[int] = 0
+    """Result tables :meth:`tables` makes for every case (so that they can be numbered before solving)."""
+
+    def figures(self, case: AnyCase, runs: list[Run]) -> list[FigureKind]:
+        """The case's figures in order: ``(kind, run ids drawn)``; by default one per listed plot.
+
+        Decided from the study alone (not from results), so that validate can number them.
+        """
+        ids = tuple(r.id for r in runs)
         return [(plot, ids) for plot in case.figure_plots]
 
     def caption(self, case: AnyCase, kind: str) -> str:
@@ -226,7 +236,7 @@ class Analysis:
         self.drawers[kind](fig, case, results, units)
 
     def tables(self, case: AnyCase, results: list[RunResult[Any]], units: Units) -> list[ReportTable]:
-        """The case's result tables (the checks table is added by the report)."""
+        """The case's :attr:`table_count` result tables (the checks table is added by the report)."""
         return []
 
     def theory_topics(self, case: AnyCase) -> list[str]:

@@ -10,19 +10,25 @@ from reportgen.present import ReportTable, fmt
 from reportgen.study.cases import Check
 
 
+def check_quantities(checks: list[Check], columns: list[str], run_index: int) -> None:
+    """Raise :class:`CaseError` for a check (of this run) naming a quantity the run's data does not have."""
+    for k, check in enumerate(checks):
+        if (check.run is None or check.run == run_index) and check.quantity not in columns:
+            raise CaseError(
+                ("checks", k, "quantity"),
+                f"no quantity {check.quantity!r} in this run's data (columns: {', '.join(columns)})",
+            )
+
+
 def evaluate_checks(checks: list[Check], result: RunResult, run_index: int) -> list[CheckRow]:
     """Compare each check of a case with a run's data; a check naming another run is skipped."""
     rows: list[CheckRow] = []
     axis_name = next(iter(result.columns))
     axis = result.columns[axis_name]
+    check_quantities(checks, list(result.columns), run_index)
     for k, check in enumerate(checks):
         if check.run is not None and check.run != run_index:
             continue
-        if check.quantity not in result.columns:
-            raise CaseError(
-                ("checks", k, "quantity"),
-                f"no quantity {check.quantity!r} in this run's data (columns: {', '.join(result.columns)})",
-            )
         values = result.columns[check.quantity]
         for at, expected in zip(check.at, check.expected, strict=True):
             hits = np.flatnonzero(np.isclose(axis, at, rtol=1e-9, atol=1e-12))

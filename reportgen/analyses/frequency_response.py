@@ -53,6 +53,11 @@ class FrequencyResponseDetail:
     peaks: list[AmplificationPeak]
 
 
+def _zetas(case: FrequencyResponseCase, system: SystemModel) -> list[float]:
+    """The damping ratios drawn: the case's, else the system's own."""
+    return list(case.zeta) if case.zeta is not None else [float(system.modal_zeta[0])]
+
+
 def _peak(z: float, ratios: np.ndarray, amplification: np.ndarray) -> AmplificationPeak:
     finite = np.isfinite(amplification)
     k = int(np.argmax(np.where(finite, amplification, -1)))
@@ -82,6 +87,7 @@ class FrequencyResponseAnalysis(Analysis):
     """Dynamic amplification and phase against frequency ratio, per damping ratio."""
 
     kind = "frequency_response"
+    table_count = 1
     infinite_allowed = True
     drawers = {"amplification": _draw_amplification}
     captions = {"amplification": "dynamic amplification factor and phase angle"}
@@ -92,13 +98,11 @@ class FrequencyResponseAnalysis(Analysis):
     def solve(self, run: Run, prepared: SystemModel) -> RunResult[FrequencyResponseDetail]:
         case = run.case
         assert isinstance(case, FrequencyResponseCase)
-        zetas = case.zeta if case.zeta is not None else [float(prepared.modal_zeta[0])]
+        zetas = _zetas(case, prepared)
         ratios = np.linspace(case.ratios.start, case.ratios.stop, case.ratios.count)
         fr = frequency_response(ratios, zetas)
-        columns: dict[str, np.ndarray] = {"ratio": ratios}
-        for i, z in enumerate(zetas):
-            columns[f"amplification_{zeta_label(z)}"] = fr.amplification[i]
-            columns[f"phase_{zeta_label(z)}"] = fr.phase[i]
+        series = [ratios] + [x[i] for i in range(len(zetas)) for x in (fr.amplification, fr.phase)]
+        columns = dict(zip(self.column_names(run, prepared), series, strict=True))
         peaks = [_peak(z, ratios, fr.amplification[i]) for i, z in enumerate(zetas)]
         return RunResult.of_run(
             run,
@@ -108,6 +112,11 @@ class FrequencyResponseAnalysis(Analysis):
             system_data=system_data(prepared),
             method="steady-state closed form",
         )
+
+    def column_names(self, run, prepared):
+        return ["ratio"] + [
+            f"{k}_{zeta_label(z)}" for z in _zetas(run.case, prepared) for k in ("amplification", "phase")
+        ]
 
     def tables(self, case, results, units):
         rows = [

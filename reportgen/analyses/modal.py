@@ -15,6 +15,16 @@ from reportgen.present import ReportTable, fmt
 from reportgen.study import ModalCase, Run, Study
 from reportgen.study.document import Units
 
+_MODE_COLUMNS = (
+    "mode",
+    "omega",
+    "frequency_hz",
+    "period",
+    "zeta",
+    "participation",
+    "effective_mass",
+    "cumulative_mass_share",
+)
 MAX_SHAPE_COLUMNS = 12
 """Mode shapes tabulated in the report at most (all of them are in the run's CSV)."""
 
@@ -107,6 +117,7 @@ class ModalAnalysis(Analysis):
     """Natural frequencies, shapes, participation and effective masses."""
 
     kind = "modal"
+    table_count = 3
     infinite_allowed = True
     drawers = {
         "modes": lambda fig, case, results, units: draw_modes(fig, results[0].detail.system),
@@ -121,18 +132,18 @@ class ModalAnalysis(Analysis):
         system = prepared
         modes = system.modes
         n = system.n
-        columns: dict[str, np.ndarray] = {
-            "mode": np.arange(1, n + 1, dtype=float),
-            "omega": modes.omega,
-            "frequency_hz": modes.frequency_hz,
-            "period": modes.period,
-            "zeta": system.modal_zeta,
-            "participation": modes.participation,
-            "effective_mass": modes.effective_mass,
-            "cumulative_mass_share": modes.cumulative_mass_share,
-        }
-        for i in range(n):
-            columns[f"phi_{i + 1}"] = modes.shapes[i, :]
+        series = [
+            np.arange(1, n + 1, dtype=float),
+            modes.omega,
+            modes.frequency_hz,
+            modes.period,
+            system.modal_zeta,
+            modes.participation,
+            modes.effective_mass,
+            modes.cumulative_mass_share,
+            *(modes.shapes[i, :] for i in range(n)),
+        ]
+        columns = dict(zip(self.column_names(run, system), series, strict=True))
         curve = None
         if system.rayleigh is not None:
             w = np.linspace(0.0, 1.2 * float(np.max(modes.omega)), 400)[1:]
@@ -146,12 +157,14 @@ class ModalAnalysis(Analysis):
             method="generalised eigenproblem K φ = ω² M φ (scipy.linalg.eigh), mass-normalised shapes",
         )
 
-    def figures(self, case, results):
-        ids = tuple(r.run_id for r in results)
-        kinds = [
-            ("modes" if plot == "modes" else plot, ids[:1] if plot == "modes" else ids) for plot in case.figure_plots
-        ]
-        if results[0].detail.rayleigh_curve is not None:
+    def column_names(self, run, prepared):
+        return [*_MODE_COLUMNS, *(f"phi_{i + 1}" for i in range(prepared.n))]
+
+    def figures(self, case, runs):
+        ids = tuple(r.id for r in runs)
+        kinds = [(plot, ids[:1] if plot == "modes" else ids) for plot in case.figure_plots]
+        damping = getattr(case.system, "damping", None)
+        if damping is not None and damping.type == "rayleigh":
             kinds.append(("rayleigh", ids[:1]))
         return kinds
 

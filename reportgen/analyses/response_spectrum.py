@@ -180,6 +180,7 @@ class ResponseSpectrumAnalysis(Analysis):
     """Response spectra of a ground record."""
 
     kind = "response_spectrum"
+    table_count = 2
     drawers = {"spectrum": _draw_spectrum, "tripartite": _draw_tripartite, "record": _draw_record}
     captions = {
         "spectrum": "spectrum",
@@ -196,8 +197,8 @@ class ResponseSpectrumAnalysis(Analysis):
         accel, dt = prepared.accel, prepared.dt
         periods = _periods(case)
         spec = response_spectrum(accel, dt, periods, case.zeta)
-        order = [(key, i, f"{key}_{zeta_label(z)}") for i, z in enumerate(case.zeta) for key in ORDINATES]
-        columns = {"period": periods, **{name: getattr(spec, key)[i] for key, i, name in order}}
+        series = [periods] + [getattr(spec, key)[i] for i in range(len(case.zeta)) for key in ORDINATES]
+        columns = dict(zip(self.column_names(run, prepared), series, strict=True))
         at_periods = response_spectrum(accel, dt, np.array(case.report_periods, dtype=float), case.zeta)
         detail = ResponseSpectrumDetail(spec, GroundHistory.integrate(accel, dt), at_periods)
         m = int(np.max(spec.substeps))
@@ -205,7 +206,7 @@ class ResponseSpectrumAnalysis(Analysis):
             run,
             columns,
             detail,
-            peaks={name: peak_of(columns[name], periods) for _, _, name in order},
+            peaks={name: peak_of(x, periods) for name, x in columns.items() if name != "period"},
             method=(
                 "exact piecewise-linear solution (compiled), peaks of the continuous response "
                 f"(sub-steps of dt/m, m ≤ {m}, at least 50 samples per period)"
@@ -214,8 +215,11 @@ class ResponseSpectrumAnalysis(Analysis):
             sources=[prepared.source],
         )
 
-    def figures(self, case, results):
-        ids = tuple(r.run_id for r in results)
+    def column_names(self, run, prepared):
+        return ["period"] + [f"{key}_{zeta_label(z)}" for z in run.case.zeta for key in ORDINATES]
+
+    def figures(self, case, runs):
+        ids = tuple(r.id for r in runs)
         return [("record", ids[:1]) if plot == "acceleration" else (plot, ids) for plot in case.figure_plots]
 
     def tables(self, case, results, units):

@@ -48,6 +48,7 @@ class ShockSpectrumAnalysis(Analysis):
     """Shock spectrum of a pulse."""
 
     kind = "shock_spectrum"
+    table_count = 1
     drawers = {"spectrum": _draw_spectrum}
     captions = {"spectrum": "spectrum"}
 
@@ -72,6 +73,9 @@ class ShockSpectrumAnalysis(Analysis):
             system_data=system_data(prepared),
             method="closed form, peak polished by a bounded scalar search",
         )
+
+    def column_names(self, run, prepared):
+        return ["duration_ratio", "peak_ratio"]
 
     def tables(self, case, results, units):
         rows = []

@@ -203,19 +203,19 @@ def _sdof_summary(case: TimeHistoryCase, system: SystemModel, peak_u: Peak) -> S
     return SdofSummary(**base)
 
 
+def column_names(n: int, ground: bool) -> list[str]:
+    """CSV columns of a time-history run of ``n`` DoF: t, u, v, a, p (ag and a_total under ground motion)."""
+    suffixes = [""] if n == 1 else [str(i + 1) for i in range(n)]
+    names = ["t"] + [key + s for key in ("u", "v", "a", "p") for s in suffixes]
+    return names + (["ag"] + [f"a_total{s}" for s in suffixes] if ground else [])
+
+
 def _columns(t: np.ndarray, res: Response, samples: LoadSamples) -> dict[str, np.ndarray]:
-    n = res.u.shape[1]
-    names = [""] if n == 1 else [str(i + 1) for i in range(n)]
-    columns: dict[str, np.ndarray] = {"t": t}
-    for key, arr in (("u", res.u), ("v", res.v), ("a", res.a), ("p", samples.force)):
-        for i, suffix in enumerate(names):
-            columns[key + suffix] = arr[:, i]
-    if samples.ground is not None:
-        columns["ag"] = samples.ground
-        a_total = res.a_total
-        for i, suffix in enumerate(names):
-            columns["a_total" + suffix] = a_total[:, i]  # type: ignore[index]
-    return columns
+    ground = samples.ground is not None
+    series = [t] + [x[:, i] for x in (res.u, res.v, res.a, samples.force) for i in range(x.shape[1])]
+    if ground:
+        series += [samples.ground] + [res.a_total[:, i] for i in range(res.u.shape[1])]  # type: ignore[index]
+    return dict(zip(column_names(res.u.shape[1], ground), series, strict=True))
 
 
 def _method_text(case: TimeHistoryCase, method: str, res: Response, n: int) -> str:
@@ -232,6 +232,7 @@ class TimeHistoryAnalysis(Analysis):
     """Responses u, v, a (and the load) over the case's time grid."""
 
     kind = "time_history"
+    table_count = 2
     drawers = figs.DRAWERS
     captions = figs.CAPTIONS
 
@@ -251,6 +252,7 @@ class TimeHistoryAnalysis(Analysis):
             )
         overlays, sources = read_overlays(case, n, limits)
         samples.sources.extend(sources)
+        samples.notes.extend(note for source in sources for note in source.notes())
         return TimeHistoryInputs(system, grid, samples, u0, v0, method, overlays)
 
     def solve(self, run: Run, prepared: TimeHistoryInputs) -> RunResult[TimeHistoryDetail]:
@@ -298,6 +300,9 @@ class TimeHistoryAnalysis(Analysis):
             sources=samples.sources,
         )
 
+    def column_names(self, run, prepared):
+        return column_names(prepared.system.n, prepared.samples.ground is not None)
+
     def non_finite(self, result):
         found = super().non_finite(result)
         e = result.detail.energy
@@ -308,11 +313,11 @@ class TimeHistoryAnalysis(Analysis):
             )
         return found
 
-    def figures(self, case, results):
-        ids = tuple(r.run_id for r in results)
+    def figures(self, case, runs):
+        ids = tuple(r.id for r in runs)
         kinds = []
         for plot in case.figure_plots:
-            if plot in figs.QUANTITY and results[0].detail.n > 1 and case.layout == "stack":
+            if plot in figs.QUANTITY and case.system.dof > 1 and case.layout == "stack":
                 kinds.extend((plot, (rid,)) for rid in ids)
             elif plot == "modes":
                 kinds.append(("modes", ids[:1]))

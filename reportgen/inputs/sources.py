@@ -27,6 +27,8 @@ class DataSource:
         Units of the record's values in the file.
     scale : float or None
         Factor applied to the file's values.
+    read_as : tuple of str
+        How the file was read where it could have been read otherwise (encoding, separator).
     """
 
     file: str
@@ -37,6 +39,11 @@ class DataSource:
     dt: float | None = None
     units: str | None = None
     scale: float | None = None
+    read_as: tuple[str, ...] = ()
+
+    def notes(self) -> list[str]:
+        """Sentences for the report saying how the file was read."""
+        return [f"{self.file} was {how}." for how in self.read_as]
 
     def to_json(self) -> dict[str, object]:
         """The entry of results.json: the fields that apply."""

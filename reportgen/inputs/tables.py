@@ -119,12 +119,12 @@ def _formula_at(path: Path, sheet_title: str, row: int, col: int) -> str | None:
 def _csv_cells(path: Path, data: bytes, limits: Limits) -> _Cells:
     notes = []
     if data.startswith(b"\xef\xbb\xbf"):
-        notes.append("read as UTF-8 with a byte-order mark")
+        notes.append("read as UTF-8 text with a byte-order mark")
     try:
         text = data.decode("utf-8-sig")
     except UnicodeDecodeError:
         text = data.decode("latin-1")
-        notes.append("not UTF-8: read as Latin-1")
+        notes.append("read as Latin-1 text (it is not UTF-8)")
     lines = text.splitlines()
     if len(lines) > limits.rows + 1:
         raise DataFileError(f"{path.name}: " + limits.exceeded("rows", len(lines), "lines"))
@@ -133,7 +133,9 @@ def _csv_cells(path: Path, data: bytes, limits: Limits) -> _Cells:
     except csv.Error:
         dialect = csv.excel
     if dialect.delimiter != ",":
-        notes.append("fields separated by " + ("tabs" if dialect.delimiter == "\t" else f"'{dialect.delimiter}'"))
+        notes.append(
+            "read with fields separated by " + ("tabs" if dialect.delimiter == "\t" else f"'{dialect.delimiter}'")
+        )
     rows = [[cell.strip() if cell.strip() else None for cell in row] for row in csv.reader(lines, dialect)]
     return _Cells(rows, path.name, lambda r, c: f"line {r}, column {c}", tuple(notes))
 

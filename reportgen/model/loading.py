@@ -155,14 +155,15 @@ def read_ground_record(loading: GroundLoading, limits: Limits) -> GroundMotion:
         raise CaseError(where, f"{table.source}: a ground record needs a constant time step")
     if abs(table.time[0]) > 1e-9 * dt:
         raise CaseError(where, f"{table.source}: the record's time column must start at 0")
+    rows = int(table.time.size)
     source = DataSource(
-        table.source, table.sha256, int(table.time.size), dt=dt, units=loading.units, scale=loading.scale
+        table.source, table.sha256, rows, dt=dt, units=loading.units, scale=loading.scale, read_as=table.notes
     )
     note = (
         f"Record {table.source}: {table.time.size} samples at dt = {dt:g} s in {loading.units}, "
         f"scaled by {loading.scale:g}."
     )
-    return GroundMotion(table.values[:, 0] * factor, dt, [note], source)
+    return GroundMotion(table.values[:, 0] * factor, dt, [note, *source.notes()], source)
 
 
 def _table_force(
@@ -182,7 +183,7 @@ def _table_force(
         right = table.values[-1, j] if loading.hold else 0.0
         out[:, j] = np.interp(t, times, table.values[:, j], left=0.0, right=right) * loading.scale
     out[t < times[0]] = 0.0
-    return out, DataSource(table.source, table.sha256, int(table.time.size))
+    return out, DataSource(table.source, table.sha256, int(table.time.size), read_as=table.notes)
 
 
 def _force(
@@ -229,7 +230,7 @@ def sample_loading(loading, grid: TimeGrid, n: int, omega_1: float, limits: Limi
     loads = loading.loads if isinstance(loading, PerDofLoading) else None
     if loads is None and isinstance(loading, TableLoading) and n > 1:
         force, source = _table_force(loading, t, n, ("loading",), limits)
-        return LoadSamples(force, None, {}, False, [], [source])
+        return LoadSamples(force, None, {}, False, source.notes(), [source])
     if loads is None:
         if n > 1:
             raise CaseError(("loading",), f"a many-DoF system needs loading.loads: {{dof: loading}} (it has {n} DoF)")
@@ -252,6 +253,7 @@ def sample_loading(loading, grid: TimeGrid, n: int, omega_1: float, limits: Limi
             out.analytic[dof - 1] = analytic
         if source is not None:
             out.sources.append(source)
+    out.notes.extend(note for source in out.sources for note in source.notes())
     return out
 
 
@@ -286,5 +288,6 @@ def read_overlays(case, n: int, limits: Limits) -> tuple[list[OverlaySeries], li
                 f"{table.source}: {table.values.shape[1]} value columns for a system with {n} DoF (give one per DoF)",
             )
         series.append(OverlaySeries(overlay.label, overlay.plot, table.time, table.values))
-        sources.append(DataSource(table.source, table.sha256, int(table.time.size), use=f"overlay '{overlay.label}'"))
+        use = f"overlay '{overlay.label}'"
+        sources.append(DataSource(table.source, table.sha256, int(table.time.size), use=use, read_as=table.notes))
     return series, sources

@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 from reportgen.analyses import ANALYSES, RunResult
 from reportgen.present import figure_bytes
-from reportgen.study import AnyCase
+from reportgen.study import AnyCase, LoadedStudy, Run
 from reportgen.study.document import Units
 
 
@@ -41,18 +41,22 @@ class FigurePlan:
         return "fig-" + self.number.replace(".", "-")
 
 
-def plan_figures(chapters: list[tuple[int, list[tuple[AnyCase, list[RunResult]]]]], fmt: str) -> list[FigurePlan]:
-    """Number every figure, chapter by chapter, in case order."""
+def plan_figures(loaded: LoadedStudy) -> list[FigurePlan]:
+    """Number every figure, chapter by chapter, in case order (from the study alone, before solving)."""
+    runs_of: dict[str, list[Run]] = {}
+    for run in loaded.runs:
+        runs_of.setdefault(run.base.id, []).append(run)
+    fmt = loaded.study.output.figures
     plans = []
-    for chapter, cases in chapters:
+    for chapter, ch in enumerate(loaded.study.chapters, start=1):
         n = 0
-        for case, results in cases:
-            analysis = ANALYSES[case.analysis]
-            for kind, run_ids in analysis.figures(case, results):
+        for case in ch.cases:
+            analysis, runs = ANALYSES[case.analysis], runs_of[case.id]
+            for kind, run_ids in analysis.figures(case, runs):
                 n += 1
                 caption = f"{case.caption or case.title}: {analysis.caption(case, kind)}"
-                if len(run_ids) == 1 and len(results) > 1:
-                    caption += f" ({next(r.label for r in results if r.run_id == run_ids[0])})"
+                if len(run_ids) == 1 and len(runs) > 1:
+                    caption += f" ({next(r.label for r in runs if r.id == run_ids[0])})"
                 file = f"figures/fig-{chapter}-{n}.{fmt}"
                 plans.append(FigurePlan(f"{chapter}.{n}", file, case.id, kind, caption, run_ids))
     return plans

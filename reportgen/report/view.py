@@ -17,28 +17,11 @@ import yaml
 from reportgen.analyses import ANALYSES, RunResult, check_table
 from reportgen.present import ReportTable, fmt
 from reportgen.report.figures import FigurePlan
-from reportgen.report.markup import MarkdownRenderer, Target
+from reportgen.report.markup import MarkdownRenderer
+from reportgen.report.numbering import THEORY_TITLES, Numbering, number_report
 from reportgen.study import AnyCase, LoadedStudy
 from reportgen.study.document import Chapter
 
-THEORY_TITLES = {
-    "sdof_free": "Free vibration of a single degree of freedom",
-    "sdof_harmonic": "Response to harmonic force",
-    "sdof_step": "Response to a step force",
-    "sdof_ramp": "Response to a ramp force",
-    "sdof_pulse": "Response to pulses",
-    "general_loading": "Arbitrary loads: the exact piecewise-linear solution",
-    "ground_motion": "Ground motion",
-    "time_stepping": "Time-stepping methods",
-    "mdof_equations": "Equations of motion of many degrees of freedom",
-    "modal_analysis": "Natural modes",
-    "mdof_free": "Free vibration by modal superposition",
-    "mdof_forced": "Forced vibration of many degrees of freedom",
-    "damping_models": "Damping models",
-    "frequency_response": "Frequency response",
-    "response_spectrum": "Response spectrum",
-    "shock_spectrum": "Shock spectrum",
-}
 SKIP_SETTINGS = {"id", "title", "description", "caption", "plots", "layout", "xlim", "labels"}
 
 
@@ -173,51 +156,6 @@ def _matrix_latex(name: str, mat: np.ndarray) -> str:
     return rf"\mathbf{{{name}}} = \begin{{bmatrix}} {rows} \end{{bmatrix}}"
 
 
-@dataclass
-class _Numbering:
-    """Numbers and cross-reference targets decided before any text is rendered."""
-
-    targets: dict[tuple[str, str, int], Target]
-    plans_by_case: dict[str, list[FigurePlan]]
-    tables_by_case: dict[str, list[ReportTable]]
-    theory_by_chapter: list[list[str]]
-
-
-def _chapter_topics(chapter: Chapter, seen: set[str]) -> list[str]:
-    """Theory topics a chapter introduces (each topic once in the report, where first needed)."""
-    topics: list[str] = []
-    for case in chapter.cases:
-        for topic in ANALYSES[case.analysis].theory_topics(case):
-            if topic not in seen:
-                seen.add(topic)
-                topics.append(topic)
-    return topics
-
-
-def _number(loaded: LoadedStudy, grouped: dict[str, list[RunResult]], plans: list[FigurePlan]) -> _Numbering:
-    study = loaded.study
-    out = _Numbering({}, {}, {}, [])
-    for plan in plans:
-        same_case = out.plans_by_case.setdefault(plan.case_id, [])
-        same_case.append(plan)
-        out.targets[("fig", plan.case_id, len(same_case))] = Target(f"Fig {plan.number}", plan.anchor)
-    seen: set[str] = set()
-    for ci, chapter in enumerate(study.chapters, start=1):
-        topics = _chapter_topics(chapter, seen)
-        out.theory_by_chapter.append(topics)
-        table_no = 0
-        for si, case in enumerate(chapter.cases, start=len(topics) + 1):
-            out.targets[("sec", case.id, 1)] = Target(f"Section {ci}.{si}", case.id)
-            tables = ANALYSES[case.analysis].tables(case, grouped[case.id], study.units)
-            tables += check_table(case, grouped[case.id])
-            for k, table in enumerate(tables, start=1):
-                table_no += 1
-                table.number, table.anchor = f"{ci}.{table_no}", f"tab-{ci}-{table_no}"
-                out.targets[("tab", case.id, k)] = Target(f"Table {table.number}", table.anchor)
-            out.tables_by_case[case.id] = tables
-    return out
-
-
 def _matrices(results: list[RunResult]) -> tuple[str, str]:
     """M, K (and C) of a small many-DoF system as MathML and as Markdown math."""
     system = getattr(results[0].detail, "system", None)
@@ -233,9 +171,16 @@ def _matrices(results: list[RunResult]) -> tuple[str, str]:
 class _Context:
     loaded: LoadedStudy
     grouped: dict[str, list[RunResult]]
-    numbering: _Numbering
+    numbering: Numbering
     figure_src: dict[str, str]
     markup: MarkdownRenderer
+
+
+def _tables(ctx: _Context, case: AnyCase, results: list[RunResult]) -> list[ReportTable]:
+    tables = ANALYSES[case.analysis].tables(case, results, ctx.loaded.study.units) + check_table(case, results)
+    for k, table in enumerate(tables, start=1):
+        table.number, table.anchor = ctx.numbering.tables[(case.id, k)]
+    return tables
 
 
 def _case_section(ctx: _Context, ci: int, si: int, case: AnyCase, raw: dict[str, Any]) -> CaseSection:
@@ -258,7 +203,7 @@ def _case_section(ctx: _Context, ci: int, si: int, case: AnyCase, raw: dict[str,
             FigureEntry(p.number, p.anchor, p.caption, ctx.figure_src[p.file])
             for p in ctx.numbering.plans_by_case.get(case.id, [])
         ],
-        tables=ctx.numbering.tables_by_case[case.id],
+        tables=_tables(ctx, case, results),
         data_files=[(r.run_id, f"data/{r.run_id}.csv") for r in results] if csv else [],
     )
 
@@ -305,7 +250,7 @@ def build_view(
 ) -> ReportView:
     """Number everything, resolve cross-references and render all Markdown."""
     study = loaded.study
-    numbering = _number(loaded, grouped, plans)
+    numbering = number_report(loaded, plans)
     ctx = _Context(loaded, grouped, numbering, figure_src, MarkdownRenderer(numbering.targets))
     chapters = [_chapter_view(ctx, ci, ch, theory_dir) for ci, ch in enumerate(study.chapters, start=1)]
     ctx.markup.chapter = ""

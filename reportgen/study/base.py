@@ -21,6 +21,7 @@ def _against_study_folder(value: Path, info: ValidationInfo) -> Path:
 
 DataFile = Annotated[
     Path,
+    Field(strict=False),
     AfterValidator(_against_study_folder),
     WithJsonSchema({"type": "string", "minLength": 1, "description": "path relative to the study file's folder"}),
 ]
@@ -28,12 +29,16 @@ DataFile = Annotated[
 
 
 class StudyModel(BaseModel):
-    """Base of every study-file model: unknown keys are errors, values are immutable."""
+    """Base of every study-file model: unknown keys are errors, values are immutable, types strict.
+
+    Strict: ``true`` is not a mass and ``"1"`` is not a number (a whole number is a valid float).
+    """
 
     model_config = ConfigDict(
         extra="forbid",
         frozen=True,
         allow_inf_nan=False,
+        strict=True,
         use_attribute_docstrings=True,
         validate_default=False,
     )

@@ -100,7 +100,7 @@ class CaseBase(StudyModel):
     """Figures to draw."""
     layout: Literal["overlay", "stack"] = "overlay"
     """``overlay``: all runs on one axes; ``stack``: one axes per run."""
-    xlim: tuple[float, float] | None = None
+    xlim: Annotated[tuple[float, float], Field(strict=False)] | None = None
     """Optional zoom of the horizontal axis."""
     sweep: dict[str, Annotated[list[Any], Field(min_length=1)]] | None = None
     """Dotted key paths inside the case mapped to lists of values; each value set is one run."""

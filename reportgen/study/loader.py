@@ -8,6 +8,7 @@ duplicate keys are refused. Validation errors are mapped back to ``file:line: ke
 from __future__ import annotations
 
 import hashlib
+import re
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -42,6 +43,18 @@ class LoadedStudy:
 _PLAIN_TAGS = {"tag:yaml.org,2002:map", "tag:yaml.org,2002:seq"}
 
 
+class _StudyLoader(yaml.SafeLoader):
+    """PyYAML's safe loader with YAML 1.2 floats: ``1e-3`` is a number, not the text '1e-3'."""
+
+
+_StudyLoader.yaml_implicit_resolvers = {k: list(v) for k, v in yaml.SafeLoader.yaml_implicit_resolvers.items()}
+_StudyLoader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9_]+)[eE][-+]?[0-9]+$"),
+    list("-+0123456789."),
+)
+
+
 def _refuse(src: StudySource, node: yaml.Node, path: PathKey, message: str) -> StudyError:
     return StudyError([Problem(str(src.path), node.start_mark.line + 1, format_path(path), message)])
 
@@ -62,7 +75,7 @@ class _Budget:
             raise _refuse(src, node, path, self.limits.exceeded("yaml_depth", len(path), "the nesting depth"))
 
 
-def _convert(node: yaml.Node, loader: yaml.SafeLoader, path: PathKey, src: StudySource, budget: _Budget) -> Any:
+def _convert(node: yaml.Node, loader: _StudyLoader, path: PathKey, src: StudySource, budget: _Budget) -> Any:
     budget.spend(src, node, path)
     src.lines.setdefault(path, node.start_mark.line + 1)
     if isinstance(node, yaml.MappingNode | yaml.SequenceNode) and node.tag not in _PLAIN_TAGS:
@@ -116,7 +129,7 @@ def read_source(path: Path, limits: Limits = DEFAULT) -> StudySource:
         ) from None
     loader = None
     try:
-        loader = yaml.SafeLoader(text)
+        loader = _StudyLoader(text)
         node = loader.get_single_node()
         if node is None:
             raise StudyError([Problem(str(path), None, "", "the file is empty")])

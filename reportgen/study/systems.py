@@ -36,7 +36,7 @@ class RayleighDampingSpec(StudyModel):
     """Stiffness-proportional coefficient [s]."""
     zeta: NonNegativeFloat | None = None
     """Damping ratio to reach at both ``modes``."""
-    modes: tuple[Annotated[int, Field(ge=1)], Annotated[int, Field(ge=1)]] | None = None
+    modes: Annotated[tuple[Annotated[int, Field(ge=1)], Annotated[int, Field(ge=1)]], Field(strict=False)] | None = None
     """The two modes (1-based) that get exactly ``zeta``."""
 
     @model_validator(mode="after")

@@ -1,0 +1,127 @@
+"""Numbers of the report's sections, figures and tables, decided from the study before any solving.
+
+Because numbering needs no results, ``reportgen validate`` renders every Markdown text of a
+study against the same cross-reference targets as ``reportgen build`` does, and so finds a
+broken ``@fig:`` reference or bad LaTeX without computing.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from reportgen.analyses import ANALYSES
+from reportgen.errors import Problem
+from reportgen.report.figures import FigurePlan
+from reportgen.report.markup import MarkdownRenderer, MarkupError, Target
+from reportgen.study import LoadedStudy
+from reportgen.study.document import Chapter
+from reportgen.study.source import PathKey
+
+THEORY_TITLES = {
+    "sdof_free": "Free vibration of a single degree of freedom",
+    "sdof_harmonic": "Response to harmonic force",
+    "sdof_step": "Response to a step force",
+    "sdof_ramp": "Response to a ramp force",
+    "sdof_pulse": "Response to pulses",
+    "general_loading": "Arbitrary loads: the exact piecewise-linear solution",
+    "ground_motion": "Ground motion",
+    "time_stepping": "Time-stepping methods",
+    "mdof_equations": "Equations of motion of many degrees of freedom",
+    "modal_analysis": "Natural modes",
+    "mdof_free": "Free vibration by modal superposition",
+    "mdof_forced": "Forced vibration of many degrees of freedom",
+    "damping_models": "Damping models",
+    "frequency_response": "Frequency response",
+    "response_spectrum": "Response spectrum",
+    "shock_spectrum": "Shock spectrum",
+}
+"""Every theory topic (``templates/theory/<topic>.md``) and its section title."""
+
+
+@dataclass
+class Numbering:
+    """Numbers and cross-reference targets of a report.
+
+    Attributes
+    ----------
+    targets : dict of (kind, case id, n) -> Target
+        What ``@fig:``, ``@sec:`` and ``@tab:`` references resolve to.
+    plans_by_case : dict of str -> list of FigurePlan
+    tables : dict of (case id, n) -> (number, anchor)
+        The n-th table (from 1) of each case.
+    theory_by_chapter : list of list of str
+        Theory topics each chapter introduces.
+    """
+
+    targets: dict[tuple[str, str, int], Target] = field(default_factory=dict)
+    plans_by_case: dict[str, list[FigurePlan]] = field(default_factory=dict)
+    tables: dict[tuple[str, int], tuple[str, str]] = field(default_factory=dict)
+    theory_by_chapter: list[list[str]] = field(default_factory=list)
+
+
+def chapter_topics(chapter: Chapter, seen: set[str]) -> list[str]:
+    """Theory topics a chapter introduces (each topic once in the report, where first needed)."""
+    topics: list[str] = []
+    for case in chapter.cases:
+        for topic in ANALYSES[case.analysis].theory_topics(case):
+            if topic not in seen:
+                seen.add(topic)
+                topics.append(topic)
+    return topics
+
+
+def number_report(loaded: LoadedStudy, plans: list[FigurePlan]) -> Numbering:
+    """Number sections, figures and tables chapter by chapter."""
+    out = Numbering()
+    for plan in plans:
+        same_case = out.plans_by_case.setdefault(plan.case_id, [])
+        same_case.append(plan)
+        out.targets[("fig", plan.case_id, len(same_case))] = Target(f"Fig {plan.number}", plan.anchor)
+    seen: set[str] = set()
+    for ci, chapter in enumerate(loaded.study.chapters, start=1):
+        topics = chapter_topics(chapter, seen)
+        out.theory_by_chapter.append(topics)
+        table_no = 0
+        for si, case in enumerate(chapter.cases, start=len(topics) + 1):
+            out.targets[("sec", case.id, 1)] = Target(f"Section {ci}.{si}", case.id)
+            count = ANALYSES[case.analysis].table_count + (1 if case.checks else 0)
+            for k in range(1, count + 1):
+                table_no += 1
+                number, anchor = f"{ci}.{table_no}", f"tab-{ci}-{table_no}"
+                out.tables[(case.id, k)] = (number, anchor)
+                out.targets[("tab", case.id, k)] = Target(f"Table {number}", anchor)
+    return out
+
+
+def study_texts(loaded: LoadedStudy) -> Iterator[tuple[PathKey, str | None]]:
+    """Every Markdown text of a study with its key path, in report order."""
+    study = loaded.study
+    yield ("abstract",), study.abstract
+    for i, chapter in enumerate(study.chapters):
+        yield ("chapters", i, "intro"), chapter.intro
+        for j, case in enumerate(chapter.cases):
+            yield ("chapters", i, "cases", j, "description"), case.description
+        yield ("chapters", i, "closing"), chapter.closing
+    for k, appendix in enumerate(study.appendices):
+        yield ("appendices", k, "body"), appendix.body
+    yield ("conclusions",), study.conclusions
+
+
+def markup_problems(loaded: LoadedStudy, numbering: Numbering, theory_dir: Path) -> list[Problem]:
+    """Every text that does not render (bad LaTeX, a reference to nothing), located at its key or file."""
+    renderer = MarkdownRenderer(numbering.targets)
+    problems = []
+    for where, text in study_texts(loaded):
+        try:
+            renderer.to_html(text)
+        except MarkupError as exc:
+            problems.append(loaded.source.problem(where, str(exc)))
+    for topic in sorted({t for topics in numbering.theory_by_chapter for t in topics}):
+        path = theory_dir / f"{topic}.md"
+        try:
+            renderer.to_html(path.read_text(encoding="utf-8"))
+        except MarkupError as exc:
+            problems.append(Problem(str(path), None, "", str(exc)))
+    return problems
