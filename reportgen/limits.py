@@ -20,7 +20,7 @@ class Limits:
 
     study_bytes: int = 16 * MiB
     """Size of the study file [bytes]."""
-    yaml_values: int = 1_000_000
+    yaml_values: int = 250_000
     """Values in the study once YAML aliases are expanded (an alias bomb expands past it)."""
     yaml_depth: int = 64
     """Nesting depth of the study's mappings and lists."""

@@ -39,7 +39,11 @@ def _run(capsys, argv):
         ),
         ("k: 100", "wn: 10, k: 100", "study.yaml:8: chapters[0].cases[0].system: give exactly one of k or wn"),
         ("dt: 0.01", "dt: 0", "study.yaml:2: time.dt: input should be greater than 0 (got 0)"),
-        ("end: 1", "end: 1.0e+9", "samples ((end - start)/dt + 1) is 100,000,000,001, beyond the limit samples = 2,000,000 (raise it with --limit samples=N)"),
+        (
+            "end: 1",
+            "end: 1.0e+9",
+            "samples ((end - start)/dt + 1) is 100,000,000,001, beyond the limit samples = 2,000,000 (raise it with --limit samples=N)",
+        ),
         ("type: sdof", "type: sdfo", "study.yaml:8: chapters[0].cases[0].system: input tag 'sdfo'"),
         ("id: a", "id: Bad_Id", "study.yaml:6: chapters[0].cases[0].id: string should match pattern"),
         (

@@ -115,7 +115,7 @@ def test_missing_file_and_unknown_format(tmp_path):
     with pytest.raises(DataFileError, match="unsupported table format"):
         read_table(tmp_path / "x.txt")
     (tmp_path / "x.ods").write_text("")
-    with pytest.raises(DataFileError, match="x.ods: cannot be read as a workbook"):
+    with pytest.raises(DataFileError, match=r"x\.ods: cannot be read as a workbook"):
         read_table(tmp_path / "x.ods")
 
 

@@ -165,7 +165,8 @@ def _reader_text(exc: yaml.YAMLError) -> str:
     """A reader error (control character, NUL byte) said plainly."""
     character = getattr(exc, "character", None)
     if character is not None:
-        return f"the character {character!r} (U+{ord(character):04X}) is not allowed in a YAML file"
+        code = character if isinstance(character, int) else ord(character)
+        return f"the character {chr(code)!r} (U+{code:04X}) is not allowed in a YAML file"
     return str(exc)
 
 
