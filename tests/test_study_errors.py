@@ -42,7 +42,7 @@ def _run(capsys, argv):
         (
             "end: 1",
             "end: 1.0e+9",
-            "samples ((end - start)/dt + 1) is 100,000,000,001, beyond the limit samples = 2,000,000 (raise it with --limit samples=N)",
+            "samples ((end - start)/dt + 1) is 100,000,000,001, beyond the limit samples = 2,000,000",
         ),
         ("type: sdof", "type: sdfo", "study.yaml:8: chapters[0].cases[0].system: input tag 'sdfo'"),
         ("id: a", "id: Bad_Id", "study.yaml:6: chapters[0].cases[0].id: string should match pattern"),
