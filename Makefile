@@ -2,46 +2,51 @@
 PYTHON ?= python3
 VENV   := .venv
 BIN    := $(VENV)/bin
-STAMP  := $(VENV)/.installed
 PIP    := $(BIN)/python -m pip --disable-pip-version-check
 
-.PHONY: report test lint format golden bench browser clean
+.PHONY: report test lint format golden docs bench browser clean
 
-$(STAMP): pyproject.toml
+# the runtime alone for `make report`; the test and lint tools on top for everything else
+$(VENV)/.installed: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(PIP) install --quiet --upgrade pip
-	$(PIP) install --quiet -e '.[dev]'
-	touch $(STAMP)
+	$(PIP) install --quiet -e .
+	touch $@
 
-report: $(STAMP)
+$(VENV)/.installed-dev: $(VENV)/.installed
+	$(PIP) install --quiet -e '.[dev]'
+	touch $@
+
+report: $(VENV)/.installed
 	$(BIN)/reportgen build configs/seed_report.yaml -o build/seed_report
 
-# Chromium renders the report in the browser test; installed from Debian's packages when missing.
-browser:
-	@command -v chromium >/dev/null 2>&1 || command -v chromium-browser >/dev/null 2>&1 || \
-	  { [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1 && \
-	    (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null) || \
-	    echo "chromium not available: the browser test will be skipped"; }
-
-lint: $(STAMP)
+lint: $(VENV)/.installed-dev
 	$(BIN)/ruff check reportgen tests benchmarks configs
 	$(BIN)/ruff format --check reportgen tests benchmarks configs
 
-test: $(STAMP) browser lint
+test: $(VENV)/.installed-dev lint
 	$(BIN)/python -m pytest -n 2 -q
 
-format: $(STAMP)
-	$(BIN)/ruff format reportgen tests benchmarks
-	$(BIN)/ruff check --fix reportgen tests benchmarks
+format: $(VENV)/.installed-dev
+	$(BIN)/ruff format reportgen tests benchmarks configs
+	$(BIN)/ruff check --fix reportgen tests benchmarks configs
 
 # Regenerate the golden reports under tests/golden/ after an intended change of output.
-golden: $(STAMP)
+golden: $(VENV)/.installed-dev
 	$(BIN)/python tests/golden/regenerate.py
 
-bench: $(STAMP)
+# Regenerate docs/study-format.md from the study model (a test checks it is current).
+docs: $(VENV)/.installed
+	$(BIN)/python -c "from reportgen.study.reference import reference_markdown as r; open('docs/study-format.md', 'w').write(r())"
+
+bench: $(VENV)/.installed-dev
 	$(BIN)/python benchmarks/bench_sdof_solver.py
 	$(BIN)/python benchmarks/bench_response_spectrum.py
 	$(BIN)/python benchmarks/bench_shear_building.py
+
+# Chromium for the browser test (skipped, with its reason, when no browser is installed): Debian's package.
+browser:
+	apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium
 
 clean:
 	rm -rf build .pytest_cache .ruff_cache

@@ -49,7 +49,7 @@ f.onload = () => {
 </script></body></html>"""
 
 
-@pytest.mark.skipif(BROWSER is None, reason="chromium is not installed (make test installs it from Debian)")
+@pytest.mark.skipif(BROWSER is None, reason="no chromium on this machine (`make browser` installs it from Debian)")
 def test_report_loads_offline_in_chromium(tmp_path):
     out = tmp_path / "out"
     assert main(["build", str(HERE / "golden" / "small.yaml"), "-o", str(out), "--quiet"]) == 0

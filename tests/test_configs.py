@@ -109,3 +109,10 @@ def test_full_seed_report_builds_byte_identical_twice(tmp_path):
     assert files_a == sorted(p.relative_to(b) for p in b.rglob("*") if p.is_file())
     assert len([f for f in files_a if f.parts[0] == "figures"]) == 48
     assert [f for f in files_a if (a / f).read_bytes() != (b / f).read_bytes()] == []
+
+
+def test_format_reference_is_generated_from_the_model():
+    from reportgen.study.reference import reference_markdown
+
+    path = CONFIGS.parent / "docs" / "study-format.md"
+    assert path.read_text(encoding="utf-8") == reference_markdown(), "run `make docs` to regenerate it"

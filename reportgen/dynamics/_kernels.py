@@ -10,7 +10,19 @@ import numba
 import numpy as np
 
 
-@numba.njit(parallel=True, cache=True)
+def _compiled(fn):
+    """``fn`` compiled for parallel loops, cached on disk where numba finds a writable folder.
+
+    On a read-only install with no writable cache folder (numba raises at decoration), the kernel
+    is compiled in memory for this process instead: the same code, only slower to start.
+    """
+    try:
+        return numba.njit(parallel=True, cache=True)(fn)
+    except RuntimeError:
+        return numba.njit(parallel=True, cache=False)(fn)
+
+
+@_compiled
 def oscillator_peaks(
     phi: np.ndarray,
     gamma0: np.ndarray,
@@ -62,7 +74,7 @@ def oscillator_peaks(
         out[i, 4] = v
 
 
-@numba.njit(parallel=True, cache=True)
+@_compiled
 def two_state_histories(
     phi: np.ndarray,
     gamma0: np.ndarray,
