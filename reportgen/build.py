@@ -10,25 +10,21 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from reportgen import __version__
-from reportgen.analyses import RunResult
+from reportgen.analyses import ANALYSES, RunResult
 from reportgen.errors import Problem, StudyError
+from reportgen.inputs import DataFiles
 from reportgen.limits import DEFAULT, Limits
-from reportgen.output import (
-    check_replaceable,
-    csv_bytes,
-    json_bytes,
-    results_document,
-    summary_rows,
-    write_atomically,
-    xlsx_bytes,
-)
+from reportgen.output import check_replaceable, json_bytes, results_document, summary_rows
+from reportgen.output.outdir import OutputFolder
+from reportgen.output.runs import RunFiles, run_files
+from reportgen.output.xlsx import WorkbookWriter
 from reportgen.report.figures import FigurePlan, plan_figures, render_figure
 from reportgen.report.markup import MarkupError
 from reportgen.report.numbering import markup_problems, number_report
 from reportgen.report.templates import render_html, render_markdown, template_dirs, theory_dir
 from reportgen.report.view import build_view
-from reportgen.runner import SerialExecutor, compute_all, group_by_case, preparation_problems
-from reportgen.study import LoadedStudy, load_study
+from reportgen.runner import Failure, SerialExecutor, compute_all, group_by_case, prepare_all, solve_run
+from reportgen.study import LoadedStudy, Run, load_study
 
 Progress = Callable[[str, int, int], None]
 
@@ -126,17 +122,61 @@ def _report_files(
     return files
 
 
-def _data_files(
-    loaded: LoadedStudy, results: list[RunResult], plans: list[FigurePlan], data: list[str]
-) -> dict[str, bytes]:
-    files: dict[str, bytes] = {}
-    if "csv" in data:
-        files.update({f"data/{r.run_id}.csv": csv_bytes(r.columns) for r in results})
-    if "xlsx" in data:
-        files["results.xlsx"] = xlsx_bytes(summary_rows(results), [(r.run_id, r.columns) for r in results])
-    if "json" in data:
-        files["results.json"] = json_bytes(results_document(loaded, results, plans))
-    return files
+MAX_RUN_SHEETS = 100
+"""Runs whose data get a sheet of results.xlsx; beyond, the workbook holds the summary and the CSVs the data."""
+
+
+def solve_for_report(run: Run, prepared: object, csv: bool, sheet: bool) -> tuple[RunResult, RunFiles] | Failure:
+    """Solve a run and make its data files, where it runs (a worker); return its compact result and files."""
+    outcome = solve_run(run, prepared)
+    if isinstance(outcome, Failure):
+        return outcome
+    files = run_files(outcome, csv, sheet)
+    return ANALYSES[run.case.analysis].compact(outcome), files
+
+
+def _compute_and_write(
+    loaded: LoadedStudy, executor: Executor, jobs: int, folder: OutputFolder, limits: Limits, progress: Progress | None
+) -> tuple[list[RunResult], WorkbookWriter | None]:
+    """Every run solved, its CSV and sheet written into OUT as it completes; the compact results."""
+    data = loaded.study.output.data
+    csv, sheets = "csv" in data, "xlsx" in data and len(loaded.runs) <= MAX_RUN_SHEETS
+    book = WorkbookWriter.create(folder.path("results.xlsx"), ["summary"]) if "xlsx" in data else None
+    counter = (lambda d, n: progress("runs computed", d, n)) if progress else None
+    results = []
+    try:
+        for run, (result, files) in compute_all(
+            loaded, executor, DataFiles(limits), counter, solve_for_report, (csv, sheets), window=2 * jobs
+        ):
+            if files.csv is not None:
+                folder.write(f"data/{run.id}.csv", files.csv)
+            if book is not None and files.sheet is not None:
+                book.add_sheet(run.id, files.sheet)
+            results.append(result)
+    except BaseException:
+        if book is not None:
+            book.abandon()
+        raise
+    return results, book
+
+
+def _finish_data(
+    loaded: LoadedStudy,
+    results: list[RunResult],
+    plans: list[FigurePlan],
+    book: WorkbookWriter | None,
+    folder: OutputFolder,
+) -> None:
+    if book is not None:
+        rows = summary_rows(results)
+        if len(results) > MAX_RUN_SHEETS:
+            rows.append([f"{len(results)} runs: each run's data is in data/<run-id>.csv (a sheet per run up to "
+                         f"{MAX_RUN_SHEETS} runs)"])  # fmt: skip
+        book.add_rows("summary", rows)
+        book.close(order=["summary", *book.titles[:-1]])
+        folder.record("results.xlsx")
+    if "json" in loaded.study.output.data:
+        folder.write("results.json", json_bytes(results_document(loaded, results, plans)))
 
 
 def _failed_checks(results: list[RunResult]) -> tuple[str, ...]:
@@ -165,14 +205,13 @@ def build(
     problems = _text_problems(loaded, templates)
     if problems:
         raise StudyError(problems)
-    with _executor(jobs) as executor:
-        counter = (lambda d, n: progress("runs computed", d, n)) if progress else None
-        results = compute_all(loaded, executor, limits, counter)
+    with OutputFolder(out_dir, __version__) as folder, _executor(jobs) as executor:
+        results, book = _compute_and_write(loaded, executor, jobs, folder, limits, progress)
         grouped = group_by_case(results)
         plans, images = _draw_all(loaded, grouped, executor, progress)
-    files = _report_files(loaded, grouped, plans, images, templates)
-    files.update(_data_files(loaded, results, plans, loaded.study.output.data))
-    write_atomically(out_dir, files, __version__)
+        for rel, data in _report_files(loaded, grouped, plans, images, templates).items():
+            folder.write(rel, data)
+        _finish_data(loaded, results, plans, book, folder)
     return BuildOutput(out_dir, len(results), len(plans), _failed_checks(results))
 
 
@@ -186,7 +225,7 @@ def validate(study_path: str | Path, limits: Limits = DEFAULT, templates: Path |
     Raises :class:`StudyError` listing all problems found.
     """
     loaded = load_study(study_path, limits)
-    problems = preparation_problems(loaded, limits) + _text_problems(loaded, templates)
+    problems = prepare_all(loaded, DataFiles(limits))[1] + _text_problems(loaded, templates)
     if problems:
         raise StudyError(problems)
     return loaded

@@ -8,19 +8,29 @@ too. Results come back in submission order, whatever the completion order.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable
+import itertools
+from collections import deque
+from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import Executor, Future
+from dataclasses import dataclass
 from typing import Any, TypeVar
 
 import numpy as np
 
 from reportgen.analyses import ANALYSES, RunResult, check_quantities, evaluate_checks
 from reportgen.errors import CaseError, Problem, StudyError
-from reportgen.limits import Limits
+from reportgen.inputs import DataFiles
 from reportgen.study import LoadedStudy, Run, Study
 
 T = TypeVar("T")
-Failure = tuple[tuple[Any, ...], str]
+
+
+@dataclass(frozen=True)
+class Failure:
+    """A run that cannot be computed: the key path inside its case, and why."""
+
+    path: tuple[Any, ...]
+    message: str
 
 
 class SerialExecutor(Executor):
@@ -35,67 +45,82 @@ class SerialExecutor(Executor):
         return future
 
 
-def compute_run(run: Run, study: Study, limits: Limits) -> RunResult | Failure:
-    """Compute one run; a case that cannot be computed returns ``(path in case, message)``."""
+def prepare_run(run: Run, study: Study, files: DataFiles) -> Any | Failure:
+    """Everything short of solving (system, loads, data files, checked quantities): the inputs or the failure."""
+    analysis = ANALYSES[run.case.analysis]
+    try:
+        prepared = analysis.prepare(run, study, files)
+        check_quantities(run.base.checks, analysis.column_names(run, prepared), run.index)
+    except CaseError as exc:
+        return Failure(exc.path, str(exc))
+    return prepared
+
+
+def solve_run(run: Run, prepared: Any) -> RunResult | Failure:
+    """Solve one prepared run (in a worker); a run that cannot be solved returns its failure."""
     analysis = ANALYSES[run.case.analysis]
     try:
         with np.errstate(over="ignore", under="ignore", invalid="ignore"):
-            result = analysis.solve(run, analysis.prepare(run, study, limits))
+            result = analysis.solve(run, prepared)
         problem = analysis.non_finite(result)
         if problem is not None:
-            return (), problem
+            return Failure((), problem)
         result.checks = evaluate_checks(run.base.checks, result, run.index)
         return result
     except CaseError as exc:
-        return exc.path, str(exc)
-
-
-def prepare_run(run: Run, study: Study, limits: Limits) -> Failure | None:
-    """Everything short of solving (system, loads, data files, checked quantities); the failure, if any."""
-    analysis = ANALYSES[run.case.analysis]
-    try:
-        prepared = analysis.prepare(run, study, limits)
-        check_quantities(run.base.checks, analysis.column_names(run, prepared), run.index)
-    except CaseError as exc:
-        return exc.path, str(exc)
-    return None
+        return Failure(exc.path, str(exc))
 
 
 def _problem(loaded: LoadedStudy, run: Run, failure: Failure) -> Problem:
-    path, message = failure
-    where = ("chapters", run.chapter - 1, "cases", run.case_index, *path)
+    message = failure.message
     if run.params:
         message = f"{message} (run {run.id}: " + ", ".join(f"{k} = {v!r}" for k, v in run.params.items()) + ")"
-    return loaded.source.problem(where, message)
+    return loaded.source.problem(("chapters", run.chapter - 1, "cases", run.case_index, *failure.path), message)
+
+
+def prepare_all(loaded: LoadedStudy, files: DataFiles) -> tuple[list[Any], list[Problem]]:
+    """Every run's inputs, in report order, and one problem per run that cannot be prepared."""
+    outcomes = [prepare_run(run, loaded.study, files) for run in loaded.runs]
+    problems = [
+        _problem(loaded, run, o) for run, o in zip(loaded.runs, outcomes, strict=True) if isinstance(o, Failure)
+    ]
+    return outcomes, problems
 
 
 def compute_all(
     loaded: LoadedStudy,
     executor: Executor,
-    limits: Limits,
+    files: DataFiles,
     progress: Callable[[int, int], None] | None = None,
-) -> list[RunResult]:
-    """Every run's result, in report order; raise :class:`StudyError` naming each failed run."""
-    futures = [executor.submit(compute_run, run, loaded.study, limits) for run in loaded.runs]
-    results: list[RunResult] = []
-    problems: list[Problem] = []
-    for done, (run, future) in enumerate(zip(loaded.runs, futures, strict=True), start=1):
-        outcome = future.result()
-        if isinstance(outcome, RunResult):
-            results.append(outcome)
-        else:
-            problems.append(_problem(loaded, run, outcome))
-        if progress is not None:
-            progress(done, len(futures))
+    task: Callable[..., Any] = solve_run,
+    args: tuple[Any, ...] = (),
+    window: int = 1,
+) -> Iterator[tuple[Run, Any]]:
+    """Each run and what ``task(run, prepared, *args)`` returned for it, in report order.
+
+    Runs are prepared here (each data file read once, for all runs and workers) and ``task``
+    (by default :func:`solve_run`) runs on ``executor``, at most ``window`` at a time, so that
+    memory holds a few runs' outcomes, not all of them. Raises :class:`StudyError` naming every
+    run that cannot be prepared (before any is solved) or solved (after all are).
+    """
+    prepared, problems = prepare_all(loaded, files)
     if problems:
         raise StudyError(problems)
-    return results
-
-
-def preparation_problems(loaded: LoadedStudy, limits: Limits) -> list[Problem]:
-    """Prepare every run without solving (``reportgen validate``): one problem per run that fails."""
-    failures = [(run, prepare_run(run, loaded.study, limits)) for run in loaded.runs]
-    return [_problem(loaded, run, failure) for run, failure in failures if failure is not None]
+    pending: deque[tuple[Run, Future]] = deque()
+    todo = iter(zip(loaded.runs, prepared, strict=True))
+    for done in range(1, len(loaded.runs) + 1):
+        for run, p in itertools.islice(todo, max(0, window - len(pending))):
+            pending.append((run, executor.submit(task, run, p, *args)))
+        run, future = pending.popleft()
+        outcome = future.result()
+        if isinstance(outcome, Failure):
+            problems.append(_problem(loaded, run, outcome))
+        else:
+            yield run, outcome
+        if progress is not None:
+            progress(done, len(loaded.runs))
+    if problems:
+        raise StudyError(problems)
 
 
 def group_by_case(results: Iterable[RunResult]) -> dict[str, list[RunResult]]:

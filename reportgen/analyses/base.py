@@ -8,6 +8,7 @@ shows and the theory topics it needs.
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any, ClassVar, Generic, TypeVar
@@ -15,8 +16,7 @@ from typing import Any, ClassVar, Generic, TypeVar
 import numpy as np
 from matplotlib.figure import Figure
 
-from reportgen.inputs import DataSource
-from reportgen.limits import Limits
+from reportgen.inputs import DataFiles, DataSource
 from reportgen.model import SystemModel
 from reportgen.present import ReportTable
 from reportgen.study import AnyCase, Run, Study
@@ -187,7 +187,7 @@ class Analysis:
     infinite_allowed: ClassVar[bool] = False
     """Whether an infinite value is a result (undamped resonance, a rigid mode's period), not an overflow."""
 
-    def prepare(self, run: Run, study: Study, limits: Limits) -> Any:
+    def prepare(self, run: Run, study: Study, files: DataFiles) -> Any:
         """Everything a run needs before solving: system model, loads, data files read.
 
         ``reportgen validate`` calls this for every run, so every problem found here is found
@@ -218,6 +218,14 @@ class Analysis:
 
     table_count: ClassVar[int] = 0
     """Result tables :meth:`tables` makes for every case (so that they can be numbered before solving)."""
+
+    def compact(self, result: RunResult[Any]) -> RunResult[Any]:
+        """The result as the report keeps it once its data are written: no columns, detail for drawing.
+
+        Memory then does not grow with the length of the runs' histories: a build holds the
+        compact results of all runs, not their data.
+        """
+        return dataclasses.replace(result, columns={})
 
     def figures(self, case: AnyCase, runs: list[Run]) -> list[FigureKind]:
         """The case's figures in order: ``(kind, run ids drawn)``; by default one per listed plot.

@@ -9,7 +9,7 @@ from matplotlib.figure import Figure
 
 from reportgen.analyses.base import Analysis, ModalSummary, RunResult, system_data
 from reportgen.dynamics import FrequencyResponse, frequency_response
-from reportgen.limits import Limits
+from reportgen.inputs import DataFiles
 from reportgen.model import SystemModel, case_system
 from reportgen.present import ReportTable, fmt
 from reportgen.study import FrequencyResponseCase, Run, Study
@@ -92,7 +92,7 @@ class FrequencyResponseAnalysis(Analysis):
     drawers = {"amplification": _draw_amplification}
     captions = {"amplification": "dynamic amplification factor and phase angle"}
 
-    def prepare(self, run: Run, study: Study, limits: Limits) -> SystemModel:
+    def prepare(self, run: Run, study: Study, files: DataFiles) -> SystemModel:
         return case_system(run.case)
 
     def solve(self, run: Run, prepared: SystemModel) -> RunResult[FrequencyResponseDetail]:

@@ -9,7 +9,7 @@ from matplotlib.figure import Figure
 
 from reportgen.analyses.base import Analysis, ModalSummary, RunResult, system_data
 from reportgen.dynamics import rayleigh_zeta
-from reportgen.limits import Limits
+from reportgen.inputs import DataFiles
 from reportgen.model import SystemModel, case_system
 from reportgen.present import ReportTable, fmt
 from reportgen.study import ModalCase, Run, Study
@@ -125,7 +125,7 @@ class ModalAnalysis(Analysis):
     }
     captions = {"modes": "mode shapes", "rayleigh": "Rayleigh damping ratio against frequency"}
 
-    def prepare(self, run: Run, study: Study, limits: Limits) -> SystemModel:
+    def prepare(self, run: Run, study: Study, files: DataFiles) -> SystemModel:
         return case_system(run.case)
 
     def solve(self, run: Run, prepared: SystemModel) -> RunResult[ModalDetail]:

@@ -10,7 +10,7 @@ from matplotlib.figure import Figure
 from reportgen.analyses.base import Analysis, Peak, RunResult, peak_of
 from reportgen.analyses.frequency_response import zeta_label
 from reportgen.dynamics import ResponseSpectrum, response_spectrum
-from reportgen.limits import Limits
+from reportgen.inputs import DataFiles
 from reportgen.model import GroundMotion, read_ground_record
 from reportgen.present import ReportTable, axis_labels, finish_axes, fmt
 from reportgen.study import ResponseSpectrumCase, Run, Study
@@ -188,8 +188,8 @@ class ResponseSpectrumAnalysis(Analysis):
         "record": "ground acceleration record",
     }
 
-    def prepare(self, run: Run, study: Study, limits: Limits) -> GroundMotion:
-        return read_ground_record(run.case.loading, limits)
+    def prepare(self, run: Run, study: Study, files: DataFiles) -> GroundMotion:
+        return read_ground_record(run.case.loading, files)
 
     def solve(self, run: Run, prepared: GroundMotion) -> RunResult[ResponseSpectrumDetail]:
         case = run.case

@@ -9,7 +9,7 @@ from matplotlib.figure import Figure
 
 from reportgen.analyses.base import Analysis, ModalSummary, RunResult, peak_of, system_data
 from reportgen.dynamics import ShockSpectrum, shock_spectrum
-from reportgen.limits import Limits
+from reportgen.inputs import DataFiles
 from reportgen.model import SystemModel, case_system
 from reportgen.present import ReportTable, finish_axes, fmt
 from reportgen.study import Run, ShockSpectrumCase, Study
@@ -52,7 +52,7 @@ class ShockSpectrumAnalysis(Analysis):
     drawers = {"spectrum": _draw_spectrum}
     captions = {"spectrum": "spectrum"}
 
-    def prepare(self, run: Run, study: Study, limits: Limits) -> SystemModel:
+    def prepare(self, run: Run, study: Study, files: DataFiles) -> SystemModel:
         return case_system(run.case)
 
     def solve(self, run: Run, prepared: SystemModel) -> RunResult[ShockSpectrumDetail]:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -12,7 +13,7 @@ from reportgen.analyses.base import Analysis, ModalSummary, Peak, RunResult, pea
 from reportgen.analyses.modal import draw_modes, frequencies_table
 from reportgen.dynamics import MethodError, Response, frequency_response
 from reportgen.errors import CaseError
-from reportgen.limits import Limits
+from reportgen.inputs import DataFiles
 from reportgen.model import (
     LoadSamples,
     OverlaySeries,
@@ -27,6 +28,8 @@ from reportgen.study import Run, Study, TimeGrid, TimeHistoryCase
 from reportgen.study.document import Units
 from reportgen.study.loadings import FreeLoading, GroundLoading, HarmonicLoading, PerDofLoading, RampLoading
 
+DRAWN_POINTS = 1000
+"""Time spans of a history kept for its figures (a figure is about 1000 pixels wide)."""
 METHOD_TEXT = {
     "closed_form": "closed form",
     "exact": "exact solution for loads linear between samples (first-order hold)",
@@ -141,6 +144,35 @@ class TimeHistoryDetail:
         """Number of degrees of freedom."""
         return self.u.shape[1]
 
+    def decimated(self, buckets: int) -> TimeHistoryDetail:
+        """The samples a figure needs: in each of ``buckets`` spans of time, where any series drawn peaks.
+
+        Every series keeps its extremes (so envelopes and peaks drawn are exact) and all share the
+        same sample times (so a phase portrait pairs u and v of one instant).
+        """
+        n = self.t.size
+        if n <= 2 * buckets:
+            return self
+        size = -(-n // buckets)
+        series = [self.u, self.v, self.a, self.p, self.energy.kinetic[:, None], self.energy.strain[:, None]]
+        series += [x[:, None] for x in (self.ground, self.energy.dissipated, self.energy.input) if x is not None]
+        series += [self.steady] if self.steady is not None else []
+        keep = [np.array([0, n - 1])]
+        offsets = size * np.arange(buckets)[:, None]
+        for x in series:
+            padded = np.concatenate([x, np.repeat(x[-1:], buckets * size - n, axis=0)]).reshape(buckets, size, -1)
+            for pick in (np.argmin, np.argmax):
+                keep.append((offsets + pick(padded, axis=1)).ravel())
+        k = np.unique(np.minimum(np.concatenate(keep), n - 1))
+        e = self.energy
+        energy = Energies(e.kinetic[k], e.strain[k], e.dissipated[k], e.input[k])
+        ground = None if self.ground is None else self.ground[k]
+        steady = None if self.steady is None else self.steady[k]
+        return dataclasses.replace(
+            self, t=self.t[k], u=self.u[k], v=self.v[k], a=self.a[k], p=self.p[k], ground=ground,
+            steady=steady, energy=energy,
+        )  # fmt: skip
+
 
 def _initial(value: float | list[float], n: int, key: str) -> np.ndarray:
     arr = np.atleast_1d(np.asarray(value, dtype=float))
@@ -236,21 +268,21 @@ class TimeHistoryAnalysis(Analysis):
     drawers = figs.DRAWERS
     captions = figs.CAPTIONS
 
-    def prepare(self, run: Run, study: Study, limits: Limits) -> TimeHistoryInputs:
+    def prepare(self, run: Run, study: Study, files: DataFiles) -> TimeHistoryInputs:
         case = run.case
         assert isinstance(case, TimeHistoryCase)
         system = case_system(case)
         n = system.n
         grid = study.time_grid(case)
         u0, v0 = _initial(case.initial.u0, n, "u0"), _initial(case.initial.v0, n, "v0")
-        samples = sample_loading(case.loading, grid, n, system.omega_1, limits)
+        samples = sample_loading(case.loading, grid, n, system.omega_1, files)
         method = _choose_method(case, system, samples)
         if "decomposition" in case.figure_plots and not (method == "closed_form" and _harmonic(case)):
             raise CaseError(
                 ("plots",),
                 "plot 'decomposition' needs a harmonic load solved in closed form (method auto or closed_form)",
             )
-        overlays, sources = read_overlays(case, n, limits)
+        overlays, sources = read_overlays(case, n, files)
         samples.sources.extend(sources)
         samples.notes.extend(note for source in sources for note in source.notes())
         return TimeHistoryInputs(system, grid, samples, u0, v0, method, overlays)
@@ -302,6 +334,9 @@ class TimeHistoryAnalysis(Analysis):
 
     def column_names(self, run, prepared):
         return column_names(prepared.system.n, prepared.samples.ground is not None)
+
+    def compact(self, result):
+        return dataclasses.replace(result, columns={}, detail=result.detail.decimated(DRAWN_POINTS))
 
     def non_finite(self, result):
         found = super().non_finite(result)

@@ -57,6 +57,11 @@ class GroundRecord:
 def read_at2(path: Path, limits: Limits = DEFAULT) -> GroundRecord:
     """Read a PEER NGA ``.AT2`` file; raise :class:`DataFileError` naming what is wrong."""
     raw = read_checked(path, limits)
+    return parse_at2(path, raw, hashlib.sha256(raw).hexdigest(), limits)
+
+
+def parse_at2(path: Path, raw: bytes, digest: str, limits: Limits = DEFAULT) -> GroundRecord:
+    """The record in ``raw``, the bytes of ``path`` (SHA-256 ``digest``)."""
     lines = raw.decode("latin-1").splitlines()
     if len(lines) < 5:
         raise DataFileError(f"{path.name}: too short for a PEER .AT2 file (4 header lines, then data)")
@@ -88,4 +93,4 @@ def read_at2(path: Path, limits: Limits = DEFAULT) -> GroundRecord:
         raise DataFileError(f"{path.name}: the header gives NPTS = {npts} but the file holds {held} samples")
     units_match = re.search(r"UNITS\s+OF\s+(\S+)", header[2], re.IGNORECASE)
     units = units_match.group(1) if units_match else "?"
-    return GroundRecord(np.array(values), dt, units, header, path.name, hashlib.sha256(raw).hexdigest())
+    return GroundRecord(np.array(values), dt, units, header, path.name, digest)

@@ -178,7 +178,22 @@ def _columns(
     return header, indices, numbered
 
 
+def _plain_numbers(numbered: list[tuple[int, list[Any]]], c: int) -> np.ndarray | None:
+    """Column ``c`` (1-based) as floats when every cell is a finite int or float (the common case), else None."""
+    try:
+        values = [row[c - 1] for _, row in numbered]
+    except IndexError:
+        return None
+    if any(type(v) not in (float, int) for v in values):
+        return None
+    column = np.array(values, dtype=float)
+    return column if np.all(np.isfinite(column)) else None
+
+
 def _numbers(cells: _Cells, numbered: list[tuple[int, list[Any]]], indices: list[int]) -> np.ndarray:
+    plain = [_plain_numbers(numbered, c) for c in indices]
+    if all(p is not None for p in plain):
+        return np.column_stack(plain)  # type: ignore[arg-type]
     data = np.empty((len(numbered), len(indices)))
     for i, (r, row) in enumerate(numbered):
         for j, c in enumerate(indices):
@@ -201,19 +216,37 @@ def _numbers(cells: _Cells, numbered: list[tuple[int, list[Any]]], indices: list
     return data
 
 
-def read_table(
-    path: Path, sheet: str | None = None, columns: list[str | int] | None = None, limits: Limits = DEFAULT
+def _sheet_rows(
+    path: Path, data: bytes, digest: str, sheet: str | None, limits: Limits, sheets: dict
+) -> tuple[_Cells, list[tuple[int, list[Any]]]]:
+    """A sheet's cells and its non-empty rows (1-based numbers kept), parsed once per content and sheet."""
+    key = (digest, path.name, path.suffix.lower(), sheet)
+    if key not in sheets:
+        cells = _cells(path, data, sheet, limits)
+        numbered = [(i, r) for i, r in enumerate(cells.rows, start=1) if any(v is not None for v in r)]
+        sheets[key] = (cells, numbered)
+    return sheets[key]
+
+
+def parse_table(
+    path: Path,
+    data: bytes,
+    digest: str,
+    sheet: str | None,
+    columns: list[str | int] | None,
+    limits: Limits = DEFAULT,
+    sheets: dict | None = None,
 ) -> Table:
-    """Read a time column and value column(s) from ``path`` (a workbook or .csv)."""
-    raw = read_checked(path, limits)
-    cells = _cells(path, raw, sheet, limits)
-    # drop leading and trailing empty rows, keep the 1-based row numbers
-    numbered = [(i, r) for i, r in enumerate(cells.rows, start=1) if any(v is not None for v in r)]
+    """The chosen columns of a table whose file holds ``data`` (SHA-256 ``digest``).
+
+    ``sheets`` keeps parsed sheets between calls, so that many column choices cost one parse.
+    """
+    cells, numbered = _sheet_rows(path, data, digest, sheet, limits, {} if sheets is None else sheets)
     if not numbered:
         raise DataFileError(f"{cells.source}: the table is empty")
     header, indices, numbered = _columns(cells, numbered, columns)
-    data = _numbers(cells, numbered, indices)
-    time = data[:, 0]
+    values = _numbers(cells, numbered, indices)
+    time = values[:, 0]
     steps = np.diff(time)
     if np.any(steps <= 0):
         k = int(np.argmax(steps <= 0))
@@ -222,5 +255,12 @@ def read_table(
     names = tuple(
         (header[c - 1] if header and c - 1 < len(header) and header[c - 1] else f"column {c}") for c in indices[1:]
     )
-    digest = hashlib.sha256(raw).hexdigest()
-    return Table(time, data[:, 1:], names, cells.source, digest, cells.notes)
+    return Table(time, values[:, 1:], names, cells.source, digest, cells.notes)
+
+
+def read_table(
+    path: Path, sheet: str | None = None, columns: list[str | int] | None = None, limits: Limits = DEFAULT
+) -> Table:
+    """Read a time column and value column(s) from ``path`` (a workbook or .csv)."""
+    raw = read_checked(path, limits)
+    return parse_table(path, raw, hashlib.sha256(raw).hexdigest(), sheet, columns, limits)

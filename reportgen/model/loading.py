@@ -14,8 +14,7 @@ import numpy as np
 
 from reportgen.dynamics import AnalyticLoad, Harmonic, Pulse, Ramp, Step
 from reportgen.errors import CaseError
-from reportgen.inputs import DataFileError, DataSource, Table, parse_expression, read_at2, read_table
-from reportgen.limits import Limits
+from reportgen.inputs import DataFileError, DataFiles, DataSource, Table, parse_expression
 from reportgen.study.document import TimeGrid
 from reportgen.study.loadings import (
     ExpressionLoading,
@@ -62,10 +61,10 @@ def _existing(path: Path, where: KeyPath) -> Path:
     return path
 
 
-def read_case_table(path: Path, sheet: str | None, columns: list | None, where: KeyPath, limits: Limits) -> Table:
+def read_case_table(path: Path, sheet: str | None, columns: list | None, where: KeyPath, files: DataFiles) -> Table:
     """A table a case names, with errors located at ``where`` (the key path of its ``file``)."""
     try:
-        return read_table(_existing(path, where), sheet, columns, limits)
+        return files.table(_existing(path, where), sheet, columns)
     except DataFileError as exc:
         raise CaseError(where, str(exc)) from None
 
@@ -124,13 +123,13 @@ def _resolve(base_dir: Path, name: str, where: tuple[str | int, ...]) -> Path:
     return path
 
 
-def read_ground_record(loading: GroundLoading, limits: Limits) -> GroundMotion:
+def read_ground_record(loading: GroundLoading, files: DataFiles) -> GroundMotion:
     """The record's own samples in m/s² (scaled), its step, notes and provenance."""
     factor = loading.scale * (STANDARD_GRAVITY if loading.units == "g" else 1.0)
     if loading.record is not None:
         where: KeyPath = ("loading", "record")
         try:
-            rec = read_at2(_existing(loading.record, where), limits)
+            rec = files.record(_existing(loading.record, where))
         except DataFileError as exc:
             raise CaseError(where, str(exc)) from None
         source = DataSource(
@@ -148,7 +147,7 @@ def read_ground_record(loading: GroundLoading, limits: Limits) -> GroundMotion:
         )
         return GroundMotion(rec.accel * factor, rec.dt, [note], source)
     where = ("loading", "file")
-    table = read_case_table(loading.file, loading.sheet, loading.columns, where, limits)  # type: ignore[arg-type]
+    table = read_case_table(loading.file, loading.sheet, loading.columns, where, files)  # type: ignore[arg-type]
     steps = np.diff(table.time)
     dt = float(steps[0])
     if np.max(np.abs(steps - dt)) > 1e-6 * dt:
@@ -167,10 +166,10 @@ def read_ground_record(loading: GroundLoading, limits: Limits) -> GroundMotion:
 
 
 def _table_force(
-    loading: TableLoading, t: np.ndarray, n: int, path: KeyPath, limits: Limits
+    loading: TableLoading, t: np.ndarray, n: int, path: KeyPath, files: DataFiles
 ) -> tuple[np.ndarray, DataSource]:
     columns = loading.columns if loading.columns is not None else list(range(1, n + 2))
-    table = read_case_table(loading.file, loading.sheet, columns, (*path, "file"), limits)
+    table = read_case_table(loading.file, loading.sheet, columns, (*path, "file"), files)
     if table.values.shape[1] != n:
         raise CaseError(
             path + ("columns",),
@@ -187,7 +186,7 @@ def _table_force(
 
 
 def _force(
-    loading, t: np.ndarray, omega_1: float, path: KeyPath, limits: Limits
+    loading, t: np.ndarray, omega_1: float, path: KeyPath, files: DataFiles
 ) -> tuple[np.ndarray, AnalyticLoad | None, DataSource | None]:
     if isinstance(loading, HarmonicLoading | StepLoading | RampLoading | PulseLoading):
         load = analytic_load(loading, omega_1)
@@ -200,17 +199,17 @@ def _force(
             k = int(np.argmax(~np.isfinite(values)))
             raise CaseError(path + ("expr",), f"the formula is not finite at t = {t[k]:g} s ({values[k]})")
         return values, None, None
-    table, source = _table_force(loading, t, 1, path, limits)
+    table, source = _table_force(loading, t, 1, path, files)
     return table[:, 0], None, source
 
 
-def sample_loading(loading, grid: TimeGrid, n: int, omega_1: float, limits: Limits) -> LoadSamples:
+def sample_loading(loading, grid: TimeGrid, n: int, omega_1: float, files: DataFiles) -> LoadSamples:
     """Sample a run's loading on its time grid."""
     t = grid.start + grid.dt * np.arange(grid.n)
     if isinstance(loading, FreeLoading):
         return LoadSamples(np.zeros((grid.n, n)))
     if isinstance(loading, GroundLoading):
-        motion = read_ground_record(loading, limits)
+        motion = read_ground_record(loading, files)
         accel, dt, notes = motion.accel, motion.dt, list(motion.notes)
         rec_t = loading.t0 + dt * np.arange(accel.size)
         ground = np.interp(t, rec_t, accel, left=0.0, right=0.0)
@@ -229,7 +228,7 @@ def sample_loading(loading, grid: TimeGrid, n: int, omega_1: float, limits: Limi
         return LoadSamples(np.zeros((grid.n, n)), ground, {}, False, notes, [motion.source])
     loads = loading.loads if isinstance(loading, PerDofLoading) else None
     if loads is None and isinstance(loading, TableLoading) and n > 1:
-        force, source = _table_force(loading, t, n, ("loading",), limits)
+        force, source = _table_force(loading, t, n, ("loading",), files)
         return LoadSamples(force, None, {}, False, source.notes(), [source])
     if loads is None:
         if n > 1:
@@ -245,7 +244,7 @@ def sample_loading(loading, grid: TimeGrid, n: int, omega_1: float, limits: Limi
             raise CaseError(
                 path + ("t0",), f"t0 = {spec.t0:g} s is before the start of the time grid ({grid.start:g} s)"
             )
-        values, analytic, source = _force(spec, t, omega_1, path, limits)
+        values, analytic, source = _force(spec, t, omega_1, path, files)
         force[:, dof - 1] = values
         if analytic is None:
             out.closed_form = False
@@ -277,11 +276,11 @@ class OverlaySeries:
     values: np.ndarray
 
 
-def read_overlays(case, n: int, limits: Limits) -> tuple[list[OverlaySeries], list[DataSource]]:
+def read_overlays(case, n: int, files: DataFiles) -> tuple[list[OverlaySeries], list[DataSource]]:
     """Read each overlay table of a time-history case, for a system of ``n`` DoF."""
     series, sources = [], []
     for k, overlay in enumerate(case.overlays):
-        table = read_case_table(overlay.file, overlay.sheet, overlay.columns, ("overlays", k, "file"), limits)
+        table = read_case_table(overlay.file, overlay.sheet, overlay.columns, ("overlays", k, "file"), files)
         if table.values.shape[1] not in (1, n):
             raise CaseError(
                 ("overlays", k, "columns"),

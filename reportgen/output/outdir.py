@@ -102,15 +102,6 @@ def check_replaceable(out: Path, protected: Iterable[Path]) -> None:
         raise _refusal(out, f"holds files an earlier build did not write ({shown}); move them, then build again")
 
 
-def manifest_bytes(files: Mapping[str, bytes], version: str) -> bytes:
-    """The manifest listing ``files`` (relative path -> bytes) with their SHA-256."""
-    doc = {
-        "generator": f"reportgen {version}",
-        "files": {name: hashlib.sha256(data).hexdigest() for name, data in sorted(files.items())},
-    }
-    return (json.dumps(doc, indent=1, sort_keys=True) + "\n").encode("utf-8")
-
-
 def _pid_alive(pid: int) -> bool:
     try:
         os.kill(pid, 0)
@@ -169,31 +160,78 @@ def _exchange(a: Path, b: Path) -> bool:
     raise OSError(err, os.strerror(err), str(b))
 
 
-def write_atomically(out: Path, files: Mapping[str, bytes], version: str) -> None:
-    """Write ``files`` (relative path -> bytes) and a manifest as the folder ``out``, all or nothing.
+class OutputFolder:
+    """The new OUT, written file by file into a hidden sibling folder, then swapped in whole.
 
-    Call :func:`check_replaceable` first. A failure or a kill leaves an earlier ``out`` as it was.
+    Use as a context manager: leaving the block normally commits (manifest, then the atomic
+    swap); an exception discards everything written, and an earlier OUT stays as it was. Call
+    :func:`check_replaceable` first.
     """
-    out = out.resolve()
-    out.parent.mkdir(parents=True, exist_ok=True)
-    clean_leftovers(out)
-    tmp = out.parent / f".{out.name}.tmp-{os.getpid()}"
-    old = out.parent / f".{out.name}.old-{os.getpid()}"
-    shutil.rmtree(tmp, ignore_errors=True)
-    try:
-        for rel, data in sorted({**files, MANIFEST: manifest_bytes(files, version)}.items()):
-            target = tmp / rel
-            target.parent.mkdir(parents=True, exist_ok=True)
-            target.write_bytes(data)
-        if out.exists() and _exchange(tmp, out):
-            shutil.rmtree(tmp, ignore_errors=True)
+
+    def __init__(self, out: Path, version: str):
+        self.out = out.resolve()
+        self.version = version
+        self.out.parent.mkdir(parents=True, exist_ok=True)
+        clean_leftovers(self.out)
+        self.tmp = self.out.parent / f".{self.out.name}.tmp-{os.getpid()}"
+        shutil.rmtree(self.tmp, ignore_errors=True)
+        self.tmp.mkdir()
+        self._digests: dict[str, str] = {}
+
+    def write(self, rel: str, data: bytes) -> None:
+        """Write the file ``rel`` (a path inside OUT)."""
+        target = self.tmp / rel
+        target.parent.mkdir(parents=True, exist_ok=True)
+        target.write_bytes(data)
+        self._digests[rel] = hashlib.sha256(data).hexdigest()
+
+    def path(self, rel: str) -> Path:
+        """Where to stream the file ``rel``; call :meth:`record` once it is complete."""
+        target = self.tmp / rel
+        target.parent.mkdir(parents=True, exist_ok=True)
+        return target
+
+    def record(self, rel: str) -> None:
+        """Enter a file streamed to :meth:`path` into the manifest."""
+        digest = hashlib.sha256()
+        with open(self.tmp / rel, "rb") as fh:
+            for block in iter(lambda: fh.read(1 << 20), b""):
+                digest.update(block)
+        self._digests[rel] = digest.hexdigest()
+
+    def __enter__(self) -> OutputFolder:
+        return self
+
+    def __exit__(self, kind, value, traceback) -> None:
+        if kind is not None:
+            shutil.rmtree(self.tmp, ignore_errors=True)
             return
-        if out.exists():
-            out.rename(old)
-        tmp.rename(out)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        if old.exists() and not out.exists():
-            old.rename(out)
-        raise
-    shutil.rmtree(old, ignore_errors=True)
+        try:
+            self._commit()
+        except BaseException:
+            shutil.rmtree(self.tmp, ignore_errors=True)
+            raise
+
+    def _commit(self) -> None:
+        doc = {"generator": f"reportgen {self.version}", "files": dict(sorted(self._digests.items()))}
+        (self.tmp / MANIFEST).write_text(json.dumps(doc, indent=1, sort_keys=True) + "\n", encoding="utf-8")
+        old = self.out.parent / f".{self.out.name}.old-{os.getpid()}"
+        if self.out.exists() and _exchange(self.tmp, self.out):
+            shutil.rmtree(self.tmp, ignore_errors=True)
+            return
+        if self.out.exists():
+            self.out.rename(old)
+        try:
+            self.tmp.rename(self.out)
+        except BaseException:
+            if old.exists() and not self.out.exists():
+                old.rename(self.out)
+            raise
+        shutil.rmtree(old, ignore_errors=True)
+
+
+def write_atomically(out: Path, files: Mapping[str, bytes], version: str) -> None:
+    """Write ``files`` (relative path -> bytes) and a manifest as the folder ``out``, all or nothing."""
+    with OutputFolder(out, version) as folder:
+        for rel, data in sorted(files.items()):
+            folder.write(rel, data)
