@@ -132,7 +132,7 @@ def solve_for_report(run: Run, prepared: object, csv: bool, sheet: bool) -> tupl
     if isinstance(outcome, Failure):
         return outcome
     files = run_files(outcome, csv, sheet)
-    return ANALYSES[run.case.analysis].compact(outcome), files
+    return ANALYSES[run.case.analysis].compact(outcome, run.runs_in_case), files
 
 
 def _compute_and_write(

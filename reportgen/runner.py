@@ -98,19 +98,23 @@ def compute_all(
 ) -> Iterator[tuple[Run, Any]]:
     """Each run and what ``task(run, prepared, *args)`` returned for it, in report order.
 
-    Runs are prepared here (each data file read once, for all runs and workers) and ``task``
+    Runs are prepared here (each data file read once, for all runs and workers: a first pass
+    finds every problem, the second prepares each run just before it is submitted) and ``task``
     (by default :func:`solve_run`) runs on ``executor``, at most ``window`` at a time, so that
-    memory holds a few runs' outcomes, not all of them. Raises :class:`StudyError` naming every
+    memory holds a few runs' inputs and outcomes, not all of them. Raises :class:`StudyError` naming every
     run that cannot be prepared (before any is solved) or solved (after all are).
     """
-    prepared, problems = prepare_all(loaded, files)
+    problems = prepare_all(loaded, files)[1] if len(loaded.runs) > 1 else []
     if problems:
         raise StudyError(problems)
     pending: deque[tuple[Run, Future]] = deque()
-    todo = iter(zip(loaded.runs, prepared, strict=True))
+    todo = iter(loaded.runs)
     for done in range(1, len(loaded.runs) + 1):
-        for run, p in itertools.islice(todo, max(0, window - len(pending))):
-            pending.append((run, executor.submit(task, run, p, *args)))
+        for run in itertools.islice(todo, max(0, window - len(pending))):
+            prepared = prepare_run(run, loaded.study, files)
+            if isinstance(prepared, Failure):
+                raise StudyError([_problem(loaded, run, prepared)])
+            pending.append((run, executor.submit(task, run, prepared, *args)))
         run, future = pending.popleft()
         outcome = future.result()
         if isinstance(outcome, Failure):

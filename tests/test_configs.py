@@ -9,7 +9,7 @@ from reportgen.cli import main
 CONFIGS = Path(__file__).resolve().parent.parent / "configs"
 
 
-@pytest.mark.parametrize("name", ["seed_report.yaml", "verification.yaml"])
+@pytest.mark.parametrize("name", ["seed_report.yaml", "verification.yaml", "tabulated.yaml"])
 def test_shipped_studies_validate(name, capsys):
     assert main(["validate", str(CONFIGS / name)]) == 0
     assert "valid" in capsys.readouterr().out

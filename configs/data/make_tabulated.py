@@ -60,9 +60,11 @@ def write_cases(path: Path, columns: int, seed: int = 7) -> Path:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--columns", type=int, default=50)
+    parser.add_argument("--columns", type=int, default=24)
+    parser.add_argument("--rows", type=int, default=12_001)
     args = parser.parse_args()
-    print("wrote", write_loads(HERE / "loads.xlsx", args.columns), write_cases(HERE / "cases.xlsx", args.columns))
+    loads = write_loads(HERE / "loads.xlsx", args.columns, args.rows)
+    print("wrote", loads, write_cases(HERE / "cases.xlsx", args.columns))
 
 
 if __name__ == "__main__":

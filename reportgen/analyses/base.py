@@ -219,8 +219,10 @@ class Analysis:
     table_count: ClassVar[int] = 0
     """Result tables :meth:`tables` makes for every case (so that they can be numbered before solving)."""
 
-    def compact(self, result: RunResult[Any]) -> RunResult[Any]:
+    def compact(self, result: RunResult[Any], runs_in_case: int = 1) -> RunResult[Any]:
         """The result as the report keeps it once its data are written: no columns, detail for drawing.
+
+        ``runs_in_case`` lets a case with many runs keep less of each.
 
         Memory then does not grow with the length of the runs' histories: a build holds the
         compact results of all runs, not their data.
@@ -235,8 +237,8 @@ class Analysis:
         ids = tuple(r.id for r in runs)
         return [(plot, ids) for plot in case.figure_plots]
 
-    def caption(self, case: AnyCase, kind: str) -> str:
-        """What a figure of ``kind`` shows (after the case title)."""
+    def caption(self, case: AnyCase, kind: str, runs: int = 1) -> str:
+        """What a figure of ``kind`` of a case of ``runs`` runs shows (after the case title)."""
         return self.captions.get(kind, kind)
 
     def draw(self, kind: str, fig: Figure, case: AnyCase, results: list[RunResult[Any]], units: Units) -> None:

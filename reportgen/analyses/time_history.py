@@ -30,6 +30,10 @@ from reportgen.study.loadings import FreeLoading, GroundLoading, HarmonicLoading
 
 DRAWN_POINTS = 1000
 """Time spans of a history kept for its figures (a figure is about 1000 pixels wide)."""
+MANY_RUNS = 12
+"""Runs of a case beyond which its figures show peaks, envelopes and the extreme runs, not every run."""
+MANY_RUNS_POINTS = 300
+"""Time spans kept per run of a case with many runs (enough for envelopes and the runs drawn)."""
 METHOD_TEXT = {
     "closed_form": "closed form",
     "exact": "exact solution for loads linear between samples (first-order hold)",
@@ -144,7 +148,7 @@ class TimeHistoryDetail:
         """Number of degrees of freedom."""
         return self.u.shape[1]
 
-    def decimated(self, buckets: int) -> TimeHistoryDetail:
+    def decimated(self, buckets: int, all_series: bool = True) -> TimeHistoryDetail:
         """The samples a figure needs: in each of ``buckets`` spans of time, where any series drawn peaks.
 
         Every series keeps its extremes (so envelopes and peaks drawn are exact) and all share the
@@ -154,9 +158,11 @@ class TimeHistoryDetail:
         if n <= 2 * buckets:
             return self
         size = -(-n // buckets)
-        series = [self.u, self.v, self.a, self.p, self.energy.kinetic[:, None], self.energy.strain[:, None]]
-        series += [x[:, None] for x in (self.ground, self.energy.dissipated, self.energy.input) if x is not None]
-        series += [self.steady] if self.steady is not None else []
+        series = [self.u, self.v, self.a, self.p]
+        if all_series:
+            series += [self.energy.kinetic[:, None], self.energy.strain[:, None]]
+            series += [x[:, None] for x in (self.ground, self.energy.dissipated, self.energy.input) if x is not None]
+            series += [self.steady] if self.steady is not None else []
         keep = [np.array([0, n - 1])]
         offsets = size * np.arange(buckets)[:, None]
         for x in series:
@@ -335,8 +341,13 @@ class TimeHistoryAnalysis(Analysis):
     def column_names(self, run, prepared):
         return column_names(prepared.system.n, prepared.samples.ground is not None)
 
-    def compact(self, result):
-        return dataclasses.replace(result, columns={}, detail=result.detail.decimated(DRAWN_POINTS))
+    def compact(self, result, runs_in_case=1):
+        detail = result.detail
+        if runs_in_case > MANY_RUNS:
+            detail = detail.decimated(MANY_RUNS_POINTS, all_series=False)
+        else:
+            detail = detail.decimated(DRAWN_POINTS)
+        return dataclasses.replace(result, columns={}, detail=detail)
 
     def non_finite(self, result):
         found = super().non_finite(result)
@@ -350,6 +361,8 @@ class TimeHistoryAnalysis(Analysis):
 
     def figures(self, case, runs):
         ids = tuple(r.id for r in runs)
+        if len(runs) > MANY_RUNS:
+            return figs.many_run_figures(case, ids)
         kinds = []
         for plot in case.figure_plots:
             if plot in figs.QUANTITY and case.system.dof > 1 and case.layout == "stack":
@@ -360,16 +373,21 @@ class TimeHistoryAnalysis(Analysis):
                 kinds.append((plot, ids))
         return kinds
 
-    def caption(self, case, kind):
-        if kind == "acceleration" and isinstance(case.loading, GroundLoading):
-            return "total acceleration response"
-        return super().caption(case, kind)
+    def caption(self, case, kind, runs=1):
+        text = super().caption(case, kind, runs)
+        if kind.endswith("acceleration") and isinstance(case.loading, GroundLoading):
+            text = text.replace("acceleration response", "total acceleration response")
+        if runs > MANY_RUNS and kind in ("load", "phase_portrait", "energy", "decomposition"):
+            text += " of the runs of largest and smallest peak displacement"
+        return text
 
     def draw(self, kind, fig, case, results, units):
         if kind == "modes":
             draw_modes(fig, results[0].detail.system)
-        else:
-            super().draw(kind, fig, case, results, units)
+            return
+        if len(results) > MANY_RUNS and kind in ("load", "phase_portrait", "energy", "decomposition"):
+            results = figs.extreme_runs(results)
+        super().draw(kind, fig, case, results, units)
 
     def tables(self, case, results, units):
         if results[0].detail.n == 1:

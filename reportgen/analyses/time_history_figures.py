@@ -169,3 +169,81 @@ DRAWERS = {
     "energy": _draw_energy,
     "decomposition": _draw_decomposition,
 }
+
+
+def many_run_figures(case, ids: tuple[str, ...]) -> list[tuple[str, tuple[str, ...]]]:
+    """The figures of a case with many runs: peaks per run, then per listed plot its envelope view."""
+    kinds = [("peaks", ids)]
+    for plot in case.figure_plots:
+        kinds.append((f"envelope_{plot}" if plot in QUANTITY else plot, ids))
+    return kinds
+
+
+def extreme_runs(results: Results, key: str = "u") -> list:
+    """The runs with the largest and the smallest peak of ``key`` (of any DoF), largest first."""
+
+    def peak(res) -> float:
+        return max(p.value for name, p in res.peaks.items() if name.rstrip("0123456789") == key)
+
+    ordered = sorted(results, key=peak)
+    return [ordered[-1], ordered[0]] if len(ordered) > 1 else ordered
+
+
+def _draw_peaks(fig: Figure, case, results: Results, units: Units) -> None:
+    """Peak of each listed response quantity of each run, against the run (or the single swept value)."""
+    lab = axis_labels(units)
+    keys = [QUANTITY[p] for p in case.figure_plots if p in QUANTITY] or ["u"]
+    axes = fig.subplots(len(keys), 1, sharex=True, squeeze=False)[:, 0]
+    fig.set_figheight(min(1.8 * len(keys) + 1.0, 9.0))
+    swept = list(results[0].params)
+    numeric = len(swept) == 1 and all(isinstance(r.params[swept[0]], int | float) for r in results)
+    x = [r.params[swept[0]] for r in results] if numeric else list(range(1, len(results) + 1))
+    for ax, key in zip(axes, keys, strict=True):
+        peaks = [max(p.value for name, p in r.peaks.items() if name.rstrip("0123456789") == key) for r in results]
+        ax.plot(x, peaks, "o", ms=3)
+        top = int(np.argmax(peaks))
+        ax.plot([x[top]], [peaks[top]], "o", ms=6, mfc="none", color="C3")
+        ax.set_title(f"largest: {results[top].label} ({peaks[top]:.4g})", loc="left")
+        ax.set_ylabel(f"max |{key}| [{lab[key].split('[')[1]}")
+    axes[-1].set_xlabel(swept[0] if numeric else f"Run (1 to {len(results)}, in sweep order)")
+
+
+def _draw_envelope(fig: Figure, case, results: Results, units: Units, plot: str) -> None:
+    """The band every run's response stays within, with the runs of largest and smallest peak drawn in it."""
+    key = QUANTITY[plot]
+    lab = axis_labels(units)
+    n = results[0].detail.n
+    dofs = dof_panels(n)
+    axes = fig.subplots(len(dofs), 1, sharex=True, squeeze=False)[:, 0]
+    if len(dofs) > 1:
+        fig.set_figheight(min(1.5 * len(dofs) + 0.7, 9.5))
+    grid = results[0].detail.t
+    for ax, j in zip(axes, dofs, strict=True):
+        lo = np.full(grid.size, np.inf)
+        hi = np.full(grid.size, -np.inf)
+        for res in results:
+            values = np.interp(grid, res.detail.t, _series(res.detail, key)[:, j])
+            lo, hi = np.minimum(lo, values), np.maximum(hi, values)
+        ax.fill_between(grid, lo, hi, color="#c6d4e1", lw=0, label=f"envelope of {len(results)} runs")
+        for res, color in zip(extreme_runs(results, key), ("C3", "k"), strict=False):
+            ax.plot(res.detail.t, _series(res.detail, key)[:, j], color=color, lw=0.5, alpha=0.8, label=res.label)
+        ax.set_ylabel(lab[key] if n == 1 else f"{key}{j + 1} [{lab[key].split('[')[1]}")
+        finish_axes(ax, case.xlim, ax is axes[0])
+    axes[-1].set_xlabel(lab["t"])
+
+
+CAPTIONS.update(
+    {
+        "peaks": "peak response of each run",
+        **{
+            f"envelope_{p}": f"{CAPTIONS[p]}: envelope of all runs, the runs of largest and smallest peak"
+            for p in QUANTITY
+        },
+    }
+)
+DRAWERS.update(
+    {
+        "peaks": _draw_peaks,
+        **{f"envelope_{p}": (lambda plot: lambda f, c, r, u: _draw_envelope(f, c, r, u, plot))(p) for p in QUANTITY},
+    }
+)

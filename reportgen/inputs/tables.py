@@ -264,3 +264,65 @@ def read_table(
     """Read a time column and value column(s) from ``path`` (a workbook or .csv)."""
     raw = read_checked(path, limits)
     return parse_table(path, raw, hashlib.sha256(raw).hexdigest(), sheet, columns, limits)
+
+
+@dataclass(frozen=True)
+class CaseTable:
+    """The rows of a case table: under a header of key paths, one run per row.
+
+    Attributes
+    ----------
+    source : str
+        ``file`` or ``file [sheet]``.
+    header : list of (str, str)
+        Each column's key path and the cell that names it.
+    rows : list of dict
+        Per row, the values given (an empty cell gives none), by key path, with the cell each came from.
+    sha256 : str
+    """
+
+    source: str
+    header: list[tuple[str, str]]
+    rows: list[dict[str, tuple[Any, str]]]
+    sha256: str
+
+
+def _cell_value(value: Any) -> Any:
+    """A case-table cell as a study value: numbers as numbers, ``a, b`` as a list, other text as text."""
+    if isinstance(value, float) and value.is_integer() and abs(value) < 2**53:
+        return int(value)
+    if not isinstance(value, str):
+        return value
+    if "," in value:
+        return [_cell_value(part.strip()) for part in value.split(",")]
+    text = value.strip()
+    if re.fullmatch(r"[+-]?\d+", text):
+        return int(text)
+    return float(text) if _is_number(text) else text
+
+
+def read_case_table(path: Path, sheet: str | None, limits: Limits = DEFAULT) -> CaseTable:
+    """Read a case table; errors name the file, sheet and cell."""
+    raw = read_checked(path, limits)
+    cells = _cells(path, raw, sheet, limits)
+    numbered = [(i, r) for i, r in enumerate(cells.rows, start=1) if any(v is not None for v in r)]
+    if len(numbered) < 2:
+        raise DataFileError(f"{cells.source}: a case table needs a header row of key paths and at least one row")
+    head_row, head = numbered[0]
+    header = []
+    for c, name in enumerate(head, start=1):
+        if name is None:
+            continue
+        if not isinstance(name, str) or not name.strip():
+            raise DataFileError(f"{cells.source}, {cells.cell(head_row, c)}: a header names a key path, got {name!r}")
+        header.append((c, name.strip()))
+    rows = []
+    for r, row in numbered[1:]:
+        given = {}
+        for c, key in header:
+            value = row[c - 1] if c - 1 < len(row) else None
+            if value is not None:
+                given[key] = (_cell_value(value), cells.cell(r, c))
+        rows.append(given)
+    refs = [(key, cells.cell(head_row, c)) for c, key in header]
+    return CaseTable(cells.source, refs, rows, hashlib.sha256(raw).hexdigest())

@@ -54,7 +54,7 @@ def plan_figures(loaded: LoadedStudy) -> list[FigurePlan]:
             analysis, runs = ANALYSES[case.analysis], runs_of[case.id]
             for kind, run_ids in analysis.figures(case, runs):
                 n += 1
-                caption = f"{case.caption or case.title}: {analysis.caption(case, kind)}"
+                caption = f"{case.caption or case.title}: {analysis.caption(case, kind, len(runs))}"
                 if len(run_ids) == 1 and len(runs) > 1:
                     caption += f" ({next(r.label for r in runs if r.id == run_ids[0])})"
                 file = f"figures/fig-{chapter}-{n}.{fmt}"

@@ -82,6 +82,18 @@ class Check(StudyModel):
         return self
 
 
+class CaseRows(StudyModel):
+    """A case table: one run per row of a sheet whose header row names the swept key paths."""
+
+    file: DataFile
+    """The table (.xlsx, .xlsm, .xls, .ods or .csv), relative to the study file."""
+    sheet: str | None = None
+    """Worksheet name (workbooks; default the first sheet)."""
+
+
+SweepValues = Annotated[list[Any], Field(min_length=1)]
+
+
 class CaseBase(StudyModel):
     """Keys shared by every case."""
 
@@ -102,8 +114,9 @@ class CaseBase(StudyModel):
     """``overlay``: all runs on one axes; ``stack``: one axes per run."""
     xlim: Annotated[tuple[float, float], Field(strict=False)] | None = None
     """Optional zoom of the horizontal axis."""
-    sweep: dict[str, Annotated[list[Any], Field(min_length=1)]] | None = None
-    """Dotted key paths inside the case mapped to lists of values; each value set is one run."""
+    sweep: dict[str, SweepValues | CaseRows] | None = None
+    """Dotted key paths inside the case mapped to lists of values, and ``rows: {file, sheet}`` for a case
+    table of one run per row; each value set is one run."""
     sweep_mode: Literal["zip", "product"] = "zip"
     """``zip``: lists of equal length taken together; ``product``: every combination."""
     labels: list[str] | None = None
@@ -122,42 +135,68 @@ class CaseBase(StudyModel):
                     f"plot {bad[0]!r} does not apply to analysis {self.analysis!r}; "  # type: ignore[attr-defined]
                     f"choose from {', '.join(self.allowed_plots)}"
                 )
+        for key, values in (self.sweep or {}).items():
+            if (key == "rows") != isinstance(values, CaseRows):
+                raise ValueError(
+                    "sweep.rows is a case table {file, sheet}" if key == "rows" else f"sweep.{key} must be a list"
+                )
         if self.sweep is not None and self.sweep_mode == "zip":
-            lengths = {k: len(v) for k, v in self.sweep.items()}
+            lengths = {k: len(v) for k, v in self.swept_lists.items()}
             if len(set(lengths.values())) > 1:
                 raise ValueError(
                     "sweep lists must have equal length to be zipped (or set sweep_mode: product); got "
                     + ", ".join(f"{k}: {n}" for k, n in lengths.items())
                 )
-        if self.labels is not None and len(self.labels) != self.run_count:
+        if self.case_rows is None and self.labels is not None and len(self.labels) != self.run_count:
             raise ValueError(f"labels has {len(self.labels)} entries for {self.run_count} runs")
-        for check in self.checks:
+        for check in self.checks if self.case_rows is None else []:
             if check.run is not None and check.run > self.run_count:
                 raise ValueError(f"a check names run {check.run} but the case has {self.run_count} run(s)")
         return self
 
     @property
+    def case_rows(self) -> CaseRows | None:
+        """The case table of the sweep, if any."""
+        rows = (self.sweep or {}).get("rows")
+        return rows if isinstance(rows, CaseRows) else None
+
+    @property
+    def swept_lists(self) -> dict[str, list[Any]]:
+        """The sweep's key paths given as lists (without the case table)."""
+        return {k: v for k, v in (self.sweep or {}).items() if isinstance(v, list)}
+
+    @property
     def run_count(self) -> int:
-        """Number of runs the sweep makes (1 without a sweep)."""
-        if not self.sweep:
+        """Number of runs the sweep's lists make (1 without a sweep; a case table's rows are counted when read)."""
+        lists = self.swept_lists
+        if not lists:
             return 1
         if self.sweep_mode == "zip":
-            return len(next(iter(self.sweep.values())))
+            return len(next(iter(lists.values())))
         count = 1
-        for values in self.sweep.values():
+        for values in lists.values():
             count *= len(values)
         return count
 
-    def sweep_values(self) -> list[dict[str, Any]]:
-        """The parameter set of each run, in sweep order."""
-        if not self.sweep:
+    def sweep_values(self, rows: list[dict[str, Any]] | None = None) -> list[dict[str, Any]]:
+        """The parameter set of each run, in sweep order; ``rows`` are the case table's, one dict per row."""
+        columns: dict[str, list[Any]] = dict(self.swept_lists)
+        if rows is not None:
+            columns = {"rows": rows, **columns}  # type: ignore[dict-item]
+        if not columns:
             return [{}]
-        keys = list(self.sweep)
+        keys = list(columns)
         if self.sweep_mode == "zip":
-            rows = zip(*(self.sweep[k] for k in keys), strict=True)
+            combos = zip(*(columns[k] for k in keys), strict=True)
         else:
-            rows = itertools.product(*(self.sweep[k] for k in keys))
-        return [dict(zip(keys, row, strict=True)) for row in rows]
+            combos = itertools.product(*(columns[k] for k in keys))
+        out = []
+        for combo in combos:
+            params: dict[str, Any] = {}
+            for key, value in zip(keys, combo, strict=True):
+                params.update(value if key == "rows" else {key: value})
+            out.append(params)
+        return out
 
     @property
     def figure_plots(self) -> tuple[str, ...]:

@@ -30,6 +30,8 @@ class Run:
         The case with the swept values applied.
     base : AnyCase
         The case as written (with its ``sweep``).
+    runs_in_case : int
+        Runs of the case this run belongs to.
     """
 
     id: str
@@ -40,3 +42,4 @@ class Run:
     label: str
     case: AnyCase
     base: AnyCase
+    runs_in_case: int = 1

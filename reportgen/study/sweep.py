@@ -13,6 +13,8 @@ from typing import Any
 from pydantic import BaseModel, TypeAdapter, ValidationError
 
 from reportgen.errors import Problem, StudyError
+from reportgen.inputs.files import DataFileError
+from reportgen.inputs.tables import read_case_table
 from reportgen.limits import DEFAULT, Limits
 from reportgen.study.cases import AnyCase, Case, TimeHistoryCase
 from reportgen.study.document import Study
@@ -79,10 +81,14 @@ SYMBOLS = {
 }
 
 
+def _shown(value: Any) -> str:
+    return ", ".join(map(str, value)) if isinstance(value, list) else str(value)
+
+
 def _label(params: dict[str, Any]) -> str:
-    """Default legend label: the swept values, e.g. ``ζ = 0.1, F0 = 5``."""
-    return ", ".join(
-        f"{SYMBOLS.get(path.split('.')[-1], path.split('.')[-1])} = {value}" for path, value in params.items()
+    """Default legend label: the swept values, e.g. ``ζ = 0.1, F0 = 5`` or ``columns = t, P7``."""
+    return "; ".join(
+        f"{SYMBOLS.get(path.split('.')[-1], path.split('.')[-1])} = {_shown(value)}" for path, value in params.items()
     )
 
 
@@ -105,37 +111,77 @@ def expand_runs(study: Study, src: StudySource, limits: Limits = DEFAULT) -> lis
         raise StudyError(problems)
     for i, chapter in enumerate(study.chapters):
         for j, case in enumerate(chapter.cases):
-            prefix = ("chapters", i, "cases", j)
-            raw = src.data["chapters"][i]["cases"][j]
-            if not case.sweep:
-                runs.append(Run(case.id, i + 1, j, 1, {}, case.title, case, case))
-                continue
-            bad = [p for p in case.sweep if not _exists(case, p)]
-            for p in bad:
-                problems.append(src.problem(prefix + ("sweep", p), f"sweep path {p!r} is not a key of this case"))
-            if bad:
-                continue
-            for k, params in enumerate(case.sweep_values(), start=1):
-                data = {key: copy.deepcopy(v) for key, v in raw.items() if key not in _SWEEP_KEYS}
-                for path, value in params.items():
-                    _assign(data, path, copy.deepcopy(value))
-                try:
-                    run_case = _CASE.validate_python(data, context={"base_dir": src.path.parent})
-                    if isinstance(run_case, TimeHistoryCase):
-                        study.time_grid(run_case, f"sweep run {k}")
-                except ValidationError as exc:
-                    problems.extend(_run_problems(exc, src, prefix, data, params, k, case))
-                    continue
-                except ValueError as exc:
-                    problems.append(src.problem(prefix + ("sweep",), str(exc)))
-                    continue
-                label = case.labels[k - 1] if case.labels else _label(params)
-                runs.append(Run(f"{case.id}-{k}", i + 1, j, k, params, label, run_case, case))
+            case_runs, case_problems = _case_runs(study, src, i, j, case, limits)
+            runs.extend(case_runs)
+            problems.extend(case_problems)
+    if len(runs) > limits.runs:
+        problems.append(Problem(str(src.path), None, "", limits.exceeded("runs", len(runs), "the number of runs")))
     problems.extend(_clashes(runs, src))
     problems.extend(size_problems(study, runs, src, limits))
     if problems:
         raise StudyError(problems)
     return runs
+
+
+def _table_rows(
+    case: AnyCase, src: StudySource, prefix: tuple[Any, ...], limits: Limits
+) -> tuple[list[dict[str, Any]], list[dict[str, str]], list[Problem]]:
+    """The case table's rows as swept values, the cell of each value, and the problems of its header."""
+    spec = case.case_rows
+    assert spec is not None
+    where = format_path((*prefix, "sweep", "rows"))
+    try:
+        table = read_case_table(spec.file, spec.sheet, limits)
+    except DataFileError as exc:
+        return [], [], [Problem(str(src.path), src.line_of((*prefix, "sweep", "rows")), where, str(exc))]
+    bad = [
+        Problem(str(spec.file), None, where, f"{table.source}, {ref}: {key!r} is not a key of this case")
+        for key, ref in table.header
+        if not _exists(case, key)
+    ]
+    values = [{k: v for k, (v, _) in row.items()} for row in table.rows]
+    refs = [{k: ref for k, (_, ref) in row.items()} for row in table.rows]
+    return values, refs, bad
+
+
+def _case_runs(
+    study: Study, src: StudySource, i: int, j: int, case: AnyCase, limits: Limits
+) -> tuple[list[Run], list[Problem]]:
+    """The runs of one case (one without a sweep) and the problems of its sweep."""
+    prefix = ("chapters", i, "cases", j)
+    if not case.sweep:
+        return [Run(case.id, i + 1, j, 1, {}, case.title, case, case)], []
+    bad = [p for p in case.swept_lists if not _exists(case, p)]
+    problems = [src.problem((*prefix, "sweep", p), f"sweep path {p!r} is not a key of this case") for p in bad]
+    rows, cells = None, None
+    if case.case_rows is not None:
+        rows, cells, table_problems = _table_rows(case, src, prefix, limits)
+        problems.extend(table_problems)
+        if len(rows) > limits.runs:
+            problems.append(src.problem((*prefix, "sweep", "rows"), limits.exceeded("runs", len(rows), "rows")))
+    if problems:
+        return [], problems
+    combos = case.sweep_values(rows)
+    raw = src.data["chapters"][i]["cases"][j]
+    runs = []
+    for k, params in enumerate(combos, start=1):
+        data = {key: copy.deepcopy(v) for key, v in raw.items() if key not in _SWEEP_KEYS}
+        for path, value in params.items():
+            _assign(data, path, copy.deepcopy(value))
+        try:
+            run_case = _CASE.validate_python(data, context={"base_dir": src.path.parent})
+            if isinstance(run_case, TimeHistoryCase):
+                study.time_grid(run_case, f"sweep run {k}")
+        except ValidationError as exc:
+            row_cells = cells[(k - 1) % len(cells)] if cells and case.sweep_mode == "zip" else {}
+            problems.extend(_run_problems(exc, src, prefix, data, params, k, case, row_cells))
+            continue
+        except ValueError as exc:
+            problems.append(src.problem((*prefix, "sweep"), str(exc)))
+            continue
+        label = case.labels[k - 1] if case.labels and k <= len(case.labels) else _label(params)
+        runs.append(Run(f"{case.id}-{k}", i + 1, j, k, params, label, run_case, case, len(combos)))
+    return runs, problems
 
 
 def _clashes(runs: list[Run], src: StudySource) -> list[Problem]:
@@ -160,6 +206,7 @@ def _run_problems(
     params: dict[str, Any],
     k: int,
     case: AnyCase,
+    row_cells: dict[str, str],
 ) -> list[Problem]:
     out = []
     for err in exc.errors(include_url=False):
@@ -167,9 +214,13 @@ def _run_problems(
         dotted = ".".join(str(p) for p in path)
         hit = next((p for p in params if dotted == p or dotted.startswith(p + ".")), None)
         message = error_message(err, path)
-        if hit is not None:
-            position = case.sweep_values().index(params) if case.sweep_mode == "zip" else None
-            index = position if position is not None else list(case.sweep[hit]).index(params[hit])
+        if hit is not None and hit in row_cells:
+            spec = case.case_rows
+            where = format_path((*prefix, "sweep", "rows"))
+            out.append(Problem(str(spec.file), None, where, f"{spec.file.name}, {row_cells[hit]}: {hit}: {message}"))
+        elif hit is not None:
+            position = (k - 1) if case.sweep_mode == "zip" else None
+            index = position if position is not None else list(case.swept_lists[hit]).index(params[hit])
             where = prefix + ("sweep", hit, index)
             out.append(
                 Problem(
