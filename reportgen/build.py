@@ -5,7 +5,7 @@ from __future__ import annotations
 import base64
 import multiprocessing
 from collections.abc import Callable
-from concurrent.futures import Executor, ProcessPoolExecutor
+from concurrent.futures import Executor, ProcessPoolExecutor, ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -64,12 +64,26 @@ def data_files(loaded: LoadedStudy) -> set[Path]:
     return {p for run in loaded.runs for p in walk(run.case.model_dump())}
 
 
+WORKER_PRELOAD = ["reportgen.build", "reportgen.dynamics._kernels", "matplotlib.backends.backend_agg"]
+"""Modules the fork server imports once, so that every worker starts with them loaded (and the kernels compiled)."""
+
+
 def _executor(jobs: int) -> Executor:
     # forkserver: workers start from a clean process, not from a fork of one that already runs threads
-    # (BLAS, numba), which fork does not carry safely
+    # (BLAS, numba), which fork does not carry safely; the server preloads what every task needs
     if jobs == 1:
         return SerialExecutor()
-    return ProcessPoolExecutor(max_workers=jobs, mp_context=multiprocessing.get_context("forkserver"))
+    context = multiprocessing.get_context("forkserver")
+    context.set_forkserver_preload(WORKER_PRELOAD)
+    pool = ProcessPoolExecutor(max_workers=jobs, mp_context=context)
+    for _ in range(jobs):  # start the workers now: their start-up overlaps reading and preparing the runs
+        pool.submit(_ready)
+    return pool
+
+
+def _ready() -> bool:
+    """A task that does nothing: submitted to start a worker early."""
+    return True
 
 
 def _draw_all(
@@ -144,19 +158,27 @@ def _compute_and_write(
     book = WorkbookWriter.create(folder.path("results.xlsx"), ["summary"]) if "xlsx" in data else None
     counter = (lambda d, n: progress("runs computed", d, n)) if progress else None
     results = []
-    try:
-        for run, (result, files) in compute_all(
-            loaded, executor, DataFiles(limits), counter, solve_for_report, (csv, sheets), window=2 * jobs
-        ):
-            if files.csv is not None:
-                folder.write(f"data/{run.id}.csv", files.csv)
-            if book is not None and files.sheet is not None:
-                book.add_sheet(run.id, files.sheet)
-            results.append(result)
-    except BaseException:
-        if book is not None:
-            book.abandon()
-        raise
+    # one writer thread, in run order: deflating the sheets (zlib frees the GIL) overlaps the runs
+    with ThreadPoolExecutor(max_workers=1, thread_name_prefix="reportgen-writer") as writer:
+        pending = []
+        try:
+            for run, (result, files) in compute_all(
+                loaded, executor, DataFiles(limits), counter, solve_for_report, (csv, sheets), window=2 * jobs
+            ):
+                if files.csv is not None:
+                    pending.append(writer.submit(folder.write, f"data/{run.id}.csv", files.csv))
+                if book is not None and files.sheet is not None:
+                    pending.append(writer.submit(book.add_sheet, run.id, files.sheet))
+                results.append(result)
+            for done in pending:
+                done.result()
+        except BaseException:
+            for waiting in pending:
+                waiting.cancel()
+            writer.shutdown(wait=True)
+            if book is not None:
+                book.abandon()
+            raise
     return results, book
 
 
