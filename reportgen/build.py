@@ -8,13 +8,16 @@ from collections.abc import Callable
 from concurrent.futures import Executor, ProcessPoolExecutor, ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from reportgen import __version__
 from reportgen.analyses import ANALYSES, RunResult
+from reportgen.cache import Cache, NoCache
 from reportgen.errors import Problem, StudyError
+from reportgen.incremental import BuildCache, case_files
 from reportgen.inputs import DataFiles
 from reportgen.limits import DEFAULT, Limits
-from reportgen.output import check_replaceable, json_bytes, results_document, summary_rows
+from reportgen.output import check_replaceable, json_bytes, library_versions, results_document, summary_rows
 from reportgen.output.outdir import OutputFolder
 from reportgen.output.runs import RunFiles, run_files
 from reportgen.output.xlsx import WorkbookWriter
@@ -41,27 +44,21 @@ class BuildOutput:
     figures : int
     failed_checks : tuple of str
         One line per check that did not pass.
+    computed_runs, drawn_figures : int
+        Runs solved and figures drawn by this build (the others came from the cache).
     """
 
     out: Path
     runs: int
     figures: int
     failed_checks: tuple[str, ...] = ()
+    computed_runs: int = 0
+    drawn_figures: int = 0
 
 
 def data_files(loaded: LoadedStudy) -> set[Path]:
     """Every data file the study's runs name (already resolved against the study's folder)."""
-
-    def walk(value: object) -> list[Path]:
-        if isinstance(value, Path):
-            return [value]
-        if isinstance(value, dict):
-            return [p for v in value.values() for p in walk(v)]
-        if isinstance(value, list | tuple):
-            return [p for v in value for p in walk(v)]
-        return []
-
-    return {p for run in loaded.runs for p in walk(run.case.model_dump())}
+    return {p for run in loaded.runs for p in case_files(run.case.model_dump())}
 
 
 WORKER_PRELOAD = ["reportgen.build", "reportgen.dynamics._kernels", "matplotlib.backends.backend_agg"]
@@ -87,19 +84,33 @@ def _ready() -> bool:
 
 
 def _draw_all(
-    loaded: LoadedStudy, grouped: dict[str, list[RunResult]], executor: Executor, progress: Progress | None
+    loaded: LoadedStudy,
+    grouped: dict[str, list[RunResult]],
+    executor: Executor,
+    keys: BuildCache,
+    progress: Progress | None,
 ) -> tuple[list[FigurePlan], dict[str, bytes]]:
     study = loaded.study
     cases = {case.id: case for ch in study.chapters for case in ch.cases}
     fmt = study.output.figures
     plans = plan_figures(loaded)
-    futures = [
-        executor.submit(render_figure, p, cases[p.case_id], grouped[p.case_id], study.units, fmt, study.output.dpi)
-        for p in plans
-    ]
+    case_json = {case_id: case.model_dump_json() for case_id, case in cases.items()}
+    figure_keys = [keys.figure_key(p, case_json[p.case_id]) for p in plans]
+    work: list[Any] = []
+    for plan, key in zip(plans, figure_keys, strict=True):
+        hit = keys.cache.get("figures", key) if key is not None else None
+        work.append(hit if hit is not None else executor.submit(
+            render_figure, plan, cases[plan.case_id], grouped[plan.case_id], study.units, fmt, study.output.dpi
+        ))  # fmt: skip
     images: dict[str, bytes] = {}
-    for k, (plan, future) in enumerate(zip(plans, futures, strict=True), start=1):
-        images[plan.file] = future.result()
+    for k, (plan, key, item) in enumerate(zip(plans, figure_keys, work, strict=True), start=1):
+        if isinstance(item, bytes):
+            images[plan.file] = item
+        else:
+            images[plan.file] = item.result()
+            keys.drawn_figures += 1
+            if key is not None:
+                keys.cache.put("figures", key, images[plan.file])
         if progress:
             progress("figures drawn", k, len(plans))
     return plans, images
@@ -150,7 +161,12 @@ def solve_for_report(run: Run, prepared: object, csv: bool, sheet: bool) -> tupl
 
 
 def _compute_and_write(
-    loaded: LoadedStudy, executor: Executor, jobs: int, folder: OutputFolder, limits: Limits, progress: Progress | None
+    loaded: LoadedStudy,
+    executor: Executor,
+    jobs: int,
+    folder: OutputFolder,
+    keys: BuildCache,
+    progress: Progress | None,
 ) -> tuple[list[RunResult], WorkbookWriter | None]:
     """Every run solved, its CSV and sheet written into OUT as it completes; the compact results."""
     data = loaded.study.output.data
@@ -162,9 +178,20 @@ def _compute_and_write(
     with ThreadPoolExecutor(max_workers=1, thread_name_prefix="reportgen-writer") as writer:
         pending = []
         try:
-            for run, (result, files) in compute_all(
-                loaded, executor, DataFiles(limits), counter, solve_for_report, (csv, sheets), window=2 * jobs
+            for run, outcome in compute_all(
+                loaded,
+                executor,
+                keys.files,
+                counter,
+                solve_for_report,
+                (csv, sheets),
+                2 * jobs,
+                keys.lookup,
+                keys.known,
             ):
+                if not keys.from_cache(run):
+                    keys.store(run, outcome)
+                result, files = outcome
                 if files.csv is not None:
                     pending.append(writer.submit(folder.write, f"data/{run.id}.csv", files.csv))
                 if book is not None and files.sheet is not None:
@@ -219,22 +246,29 @@ def build(
     templates: Path | None = None,
     progress: Progress | None = None,
     limits: Limits = DEFAULT,
+    cache: Cache | None = None,
 ) -> BuildOutput:
-    """Build the report of a study into ``out`` (default ``build/<study stem>/``)."""
+    """Build the report of a study into ``out`` (default ``build/<study stem>/``).
+
+    With a ``cache``, runs and figures whose inputs have not changed are taken from it.
+    """
     loaded = load_study(study_path, limits)
     out_dir = Path(out) if out is not None else Path("build") / Path(study_path).stem
     check_replaceable(out_dir, [loaded.source.path, *data_files(loaded)])
     problems = _text_problems(loaded, templates)
     if problems:
         raise StudyError(problems)
+    data = loaded.study.output.data
+    keys = BuildCache(cache or NoCache(), loaded, DataFiles(limits), library_versions(), tuple(data))
     with OutputFolder(out_dir, __version__) as folder, _executor(jobs) as executor:
-        results, book = _compute_and_write(loaded, executor, jobs, folder, limits, progress)
+        results, book = _compute_and_write(loaded, executor, jobs, folder, keys, progress)
         grouped = group_by_case(results)
-        plans, images = _draw_all(loaded, grouped, executor, progress)
+        plans, images = _draw_all(loaded, grouped, executor, keys, progress)
         for rel, data in _report_files(loaded, grouped, plans, images, templates).items():
             folder.write(rel, data)
         _finish_data(loaded, results, plans, book, folder)
-    return BuildOutput(out_dir, len(results), len(plans), _failed_checks(results))
+    failed = _failed_checks(results)
+    return BuildOutput(out_dir, len(results), len(plans), failed, keys.computed_runs, keys.drawn_figures)
 
 
 def _text_problems(loaded: LoadedStudy, templates: Path | None) -> list[Problem]:

@@ -14,6 +14,7 @@ import traceback
 from pathlib import Path
 
 from reportgen import __version__
+from reportgen.cache import Cache, NoCache, default_cache_dir
 from reportgen.errors import StudyError
 from reportgen.limits import DEFAULT, Limits
 
@@ -21,7 +22,7 @@ from reportgen.limits import DEFAULT, Limits
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="reportgen", description="Structural-dynamics reports from YAML studies.")
     parser.add_argument("--version", action="version", version=f"reportgen {__version__}")
-    sub = parser.add_subparsers(dest="command", required=True, metavar="{build,validate,schema}")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="{build,validate,schema,cache}")
     b = sub.add_parser("build", help="compute every case and write the report")
     b.add_argument("study", type=Path, help="the study file (YAML)")
     b.add_argument("-o", "--out", type=Path, default=None, help="output folder (default build/<study stem>/)")
@@ -30,6 +31,13 @@ def _parser() -> argparse.ArgumentParser:
     b.add_argument(
         "--strict", action="store_true", help="exit 1 when a check of the study fails (the report is still written)"
     )
+    b.add_argument(
+        "--cache", type=Path, default=None, metavar="DIR", help="cache of runs and figures (default: the user cache)"
+    )
+    b.add_argument("--no-cache", action="store_true", help="compute and draw everything; read and write no cache")
+    c = sub.add_parser("cache", help="show or clear the cache of runs and figures")
+    c.add_argument("action", choices=["info", "clear"])
+    c.add_argument("--cache", type=Path, default=None, metavar="DIR", help="the cache folder (default: the user cache)")
     v = sub.add_parser("validate", help="check a study file without computing")
     v.add_argument("study", type=Path)
     for p in (b, v):
@@ -96,13 +104,34 @@ def _schema() -> int:
     return 0
 
 
+def _cache_command(args: argparse.Namespace) -> int:
+    cache = Cache(args.cache or default_cache_dir())
+    if args.action == "clear":
+        before = cache.info()
+        cache.clear()
+        print(f"{cache.folder}: removed {before.runs} runs and {before.figures} figures ({before.size / 1e6:.1f} MB)")
+    else:
+        info = cache.info()
+        print(f"{info.folder}: {info.runs} runs, {info.figures} figures, {info.size / 1e6:.1f} MB")
+    return 0
+
+
 def _build(args: argparse.Namespace, limits: Limits, progress: _Progress) -> int:
     from reportgen.build import build
 
-    result = build(args.study, args.out, jobs=args.jobs, templates=args.templates, progress=progress, limits=limits)
+    cache = NoCache() if args.no_cache else Cache(args.cache or default_cache_dir())
+    result = build(
+        args.study, args.out, jobs=args.jobs, templates=args.templates, progress=progress, limits=limits, cache=cache
+    )
     progress.close()
     if not args.quiet:
-        print(f"wrote {result.out / 'index.html'} ({result.runs} runs, {result.figures} figures)")
+        runs, figures = result.runs - result.computed_runs, result.figures - result.drawn_figures
+        reused = f"; {runs} runs and {figures} figures from the cache"
+        print(
+            f"wrote {result.out / 'index.html'} ({result.runs} runs, {result.figures} figures"
+            + (reused if cache.hits else "")
+            + ")"
+        )
     if result.failed_checks:
         print(f"{'error' if args.strict else 'warning'}: {len(result.failed_checks)} check(s) failed:", file=sys.stderr)
         for line in result.failed_checks:
@@ -117,6 +146,8 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     if args.command == "schema":
         return _schema()
+    if args.command == "cache":
+        return _cache_command(args)
     limits = _limits(parser, args)
     if args.command == "build" and args.jobs < 1:
         parser.error(f"--jobs must be at least 1, got {args.jobs}")

@@ -78,13 +78,22 @@ def _problem(loaded: LoadedStudy, run: Run, failure: Failure) -> Problem:
     return loaded.source.problem(("chapters", run.chapter - 1, "cases", run.case_index, *failure.path), message)
 
 
-def prepare_all(loaded: LoadedStudy, files: DataFiles) -> tuple[list[Any], list[Problem]]:
-    """Every run's inputs, in report order, and one problem per run that cannot be prepared."""
-    outcomes = [prepare_run(run, loaded.study, files) for run in loaded.runs]
-    problems = [
-        _problem(loaded, run, o) for run, o in zip(loaded.runs, outcomes, strict=True) if isinstance(o, Failure)
-    ]
-    return outcomes, problems
+def prepare_all(loaded: LoadedStudy, files: DataFiles, skip: set[str] | None = None) -> tuple[int, list[Problem]]:
+    """Prepare every run but those in ``skip``, keeping none of the inputs.
+
+    Returns how many runs were prepared and one problem per run that could not be.
+    """
+    problems = []
+    prepared = 0
+    for run in loaded.runs:
+        if skip and run.id in skip:
+            continue
+        outcome = prepare_run(run, loaded.study, files)
+        if isinstance(outcome, Failure):
+            problems.append(_problem(loaded, run, outcome))
+        else:
+            prepared += 1
+    return prepared, problems
 
 
 def compute_all(
@@ -95,28 +104,38 @@ def compute_all(
     task: Callable[..., Any] = solve_run,
     args: tuple[Any, ...] = (),
     window: int = 1,
+    cached: Callable[[Run], Any | None] | None = None,
+    known: Callable[[Run], bool] | None = None,
 ) -> Iterator[tuple[Run, Any]]:
     """Each run and what ``task(run, prepared, *args)`` returned for it, in report order.
 
     Runs are prepared here (each data file read once, for all runs and workers: a first pass
     finds every problem, the second prepares each run just before it is submitted) and ``task``
     (by default :func:`solve_run`) runs on ``executor``, at most ``window`` at a time, so that
-    memory holds a few runs' inputs and outcomes, not all of them. Raises :class:`StudyError` naming every
-    run that cannot be prepared (before any is solved) or solved (after all are).
+    memory holds a few runs' inputs and outcomes, not all of them. A run whose outcome ``cached``
+    knows is neither prepared nor solved (``known`` says which, for the first pass). Raises
+    :class:`StudyError` naming every run that cannot be prepared (before any is solved) or solved
+    (after all are).
     """
-    problems = prepare_all(loaded, files)[1] if len(loaded.runs) > 1 else []
+    cached = cached or (lambda run: None)
+    skip = {run.id for run in loaded.runs if known(run)} if known else set()
+    problems = prepare_all(loaded, files, skip)[1] if len(loaded.runs) > 1 else []
     if problems:
         raise StudyError(problems)
-    pending: deque[tuple[Run, Future]] = deque()
+    pending: deque[tuple[Run, Any]] = deque()
     todo = iter(loaded.runs)
     for done in range(1, len(loaded.runs) + 1):
         for run in itertools.islice(todo, max(0, window - len(pending))):
+            hit = cached(run)
+            if hit is not None:
+                pending.append((run, _Ready(hit)))
+                continue
             prepared = prepare_run(run, loaded.study, files)
             if isinstance(prepared, Failure):
                 raise StudyError([_problem(loaded, run, prepared)])
             pending.append((run, executor.submit(task, run, prepared, *args)))
         run, future = pending.popleft()
-        outcome = future.result()
+        outcome = future.value if isinstance(future, _Ready) else future.result()
         if isinstance(outcome, Failure):
             problems.append(_problem(loaded, run, outcome))
         else:
@@ -125,6 +144,13 @@ def compute_all(
             progress(done, len(loaded.runs))
     if problems:
         raise StudyError(problems)
+
+
+@dataclass(frozen=True)
+class _Ready:
+    """An outcome already known (from a cache): no task needed."""
+
+    value: Any
 
 
 def group_by_case(results: Iterable[RunResult]) -> dict[str, list[RunResult]]:

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import os
+import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -9,6 +11,8 @@ import pytest
 from scipy.integrate import solve_ivp
 
 ROOT = Path(__file__).resolve().parent.parent
+# builds in the tests use a cache of their own, never the user's
+os.environ["REPORTGEN_CACHE"] = tempfile.mkdtemp(prefix="reportgen-test-cache-")
 DATA = Path(__file__).resolve().parent / "data"
 
 

@@ -17,6 +17,8 @@ LAYERS = [
     "runner",
     "report",
     "output",
+    "cache",
+    "incremental",
     "build",
     "cli",
     "__main__",

@@ -11,16 +11,18 @@ from __future__ import annotations
 import dataclasses
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any, ClassVar, Generic, TypeVar
+from typing import TYPE_CHECKING, Any, ClassVar, Generic, TypeVar
 
 import numpy as np
-from matplotlib.figure import Figure
 
 from reportgen.inputs import DataFiles, DataSource
 from reportgen.model import SystemModel
 from reportgen.present import ReportTable
 from reportgen.study import AnyCase, Run, Study
 from reportgen.study.document import Units
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
 
 D = TypeVar("D")
 
@@ -164,7 +166,7 @@ class RunResult(Generic[D]):
         )
 
 
-Drawer = Callable[[Figure, Any, list[RunResult[Any]], Units], None]
+Drawer = Callable[["Figure", Any, list[RunResult[Any]], Units], None]
 FigureKind = tuple[str, tuple[str, ...]]
 
 

@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
-from matplotlib.figure import Figure
 
 from reportgen.analyses.base import Analysis, ModalSummary, RunResult, system_data
 from reportgen.dynamics import FrequencyResponse, frequency_response
@@ -14,6 +14,9 @@ from reportgen.model import SystemModel, case_system
 from reportgen.present import ReportTable, fmt
 from reportgen.study import FrequencyResponseCase, Run, Study
 from reportgen.study.document import Units
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
 
 
 def zeta_label(zeta: float) -> str:

@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
-from matplotlib.figure import Figure
 
 from reportgen.analyses.base import Analysis, Peak, RunResult, peak_of
 from reportgen.analyses.frequency_response import zeta_label
@@ -15,6 +15,9 @@ from reportgen.model import GroundMotion, read_ground_record
 from reportgen.present import ReportTable, axis_labels, finish_axes, fmt
 from reportgen.study import ResponseSpectrumCase, Run, Study
 from reportgen.study.document import Units
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
 
 ORDINATES = ("Sd", "Sv", "Sa", "PSv", "PSa")
 

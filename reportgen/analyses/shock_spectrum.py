@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
-from matplotlib.figure import Figure
 
 from reportgen.analyses.base import Analysis, ModalSummary, RunResult, peak_of, system_data
 from reportgen.dynamics import ShockSpectrum, shock_spectrum
@@ -14,6 +14,9 @@ from reportgen.model import SystemModel, case_system
 from reportgen.present import ReportTable, finish_axes, fmt
 from reportgen.study import Run, ShockSpectrumCase, Study
 from reportgen.study.document import Units
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
 
 
 @dataclass(frozen=True)

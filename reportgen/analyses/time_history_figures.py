@@ -3,13 +3,15 @@
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-from matplotlib.figure import Figure
 
 from reportgen.present import axis_labels, dof_panels, finish_axes
 from reportgen.study.document import Units
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
 
 QUANTITY = {"displacement": "u", "velocity": "v", "acceleration": "a"}
 CAPTIONS = {

@@ -21,7 +21,6 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.linalg
-import scipy.signal
 
 from reportgen.dynamics.oscillator import FloatArray
 
@@ -216,6 +215,8 @@ def run_state_space(rec: Recurrence, w: FloatArray, z0: FloatArray) -> FloatArra
     -------
     ndarray (N, s)
     """
+    from scipy.signal import lfilter  # imported when first needed: it is slow to import
+
     w = np.asarray(w, dtype=float)
     n = w.shape[0]
     lam, vec = np.linalg.eig(rec.phi)
@@ -228,7 +229,7 @@ def run_state_space(rec: Recurrence, w: FloatArray, z0: FloatArray) -> FloatArra
     eta0 = vinv @ np.asarray(z0, dtype=float)
     eta = np.empty((n, lam.shape[0]), dtype=complex)
     for j, lj in enumerate(lam):
-        eta[:, j] = scipy.signal.lfilter([1.0], [1.0, -lj], x[:, j], zi=[eta0[j] - x[0, j]])[0]
+        eta[:, j] = lfilter([1.0], [1.0, -lj], x[:, j], zi=[eta0[j] - x[0, j]])[0]
     return (eta @ vec.T).real
 
 

@@ -9,12 +9,12 @@ from __future__ import annotations
 
 import io
 from collections.abc import Callable
-
-import matplotlib
-from matplotlib.backends.backend_agg import FigureCanvasAgg
-from matplotlib.figure import Figure
+from typing import TYPE_CHECKING
 
 from reportgen.study.document import Units
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
 
 STYLE = {
     "font.size": 9,
@@ -34,6 +34,10 @@ MAX_PANELS = 8
 
 def figure_bytes(draw: Callable[[Figure], None], fmt: str, dpi: int) -> bytes:
     """Draw into a new figure of the report's size and return the PNG or SVG file."""
+    import matplotlib  # imported when a figure is drawn (a cached build draws none)
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
     with matplotlib.rc_context(STYLE):
         fig = Figure(figsize=(6.6, 3.6), layout="constrained")
         FigureCanvasAgg(fig)
