@@ -79,7 +79,16 @@ def _executor(jobs: int) -> Executor:
 
 
 def _ready() -> bool:
-    """A task that does nothing: submitted to start a worker early."""
+    """Submitted to start a worker early: load the compiled kernels and the figure machinery once."""
+    import numpy as np
+
+    from reportgen.dynamics import linear_response, response_spectrum
+    from reportgen.present import figure_bytes
+
+    one = np.eye(1)
+    response_spectrum(np.zeros(8), 0.01, np.array([0.5]), np.array([0.05]))
+    linear_response(one, one, 0.1 * one, 0.01, 8, force=np.ones((8, 1)))
+    figure_bytes(lambda fig: fig.subplots().plot([0, 1], [0, 1], label="x"), "png", 10)
     return True
 
 
@@ -116,32 +125,52 @@ def _draw_all(
     return plans, images
 
 
+def _figure_src(loaded: LoadedStudy, plans: list[FigurePlan]) -> dict[str, str]:
+    """What each figure's ``src`` is in the HTML: its file, or the image itself when self-contained."""
+    output = loaded.study.output
+    if not output.self_contained:
+        return {p.file: p.file for p in plans}
+    return {p.file: f"@embed:{p.file}" for p in plans}
+
+
+def _figure_files(loaded: LoadedStudy, images: dict[str, bytes]) -> dict[str, bytes]:
+    """The figure files OUT holds: for the Markdown report, and for the HTML unless it embeds them."""
+    output = loaded.study.output
+    linked = "markdown" in output.formats or ("html" in output.formats and not output.self_contained)
+    return dict(images) if linked else {}
+
+
+def _pages(loaded: LoadedStudy, pages: dict[str, bytes], images: dict[str, bytes]) -> dict[str, bytes]:
+    """The report pages with the figures embedded in index.html when the study asks for one file."""
+    output = loaded.study.output
+    if not output.self_contained or "index.html" not in pages:
+        return pages
+    mime = "image/svg+xml" if output.figures == "svg" else "image/png"
+    html = pages["index.html"]
+    for name, data in images.items():
+        html = html.replace(f"@embed:{name}".encode(), f"data:{mime};base64,".encode() + base64.b64encode(data))
+    return {**pages, "index.html": html}
+
+
 def _report_files(
     loaded: LoadedStudy,
     grouped: dict[str, list[RunResult]],
     plans: list[FigurePlan],
-    images: dict[str, bytes],
     templates: Path | None,
 ) -> dict[str, bytes]:
-    """index.html, report.md and the figures they show, as the study's output formats ask."""
+    """index.html and report.md, as the study's output formats ask (figures not included)."""
     output = loaded.study.output
     dirs = template_dirs(templates)
     theory = theory_dir(dirs)
     files: dict[str, bytes] = {}
     try:
-        linked = build_view(loaded, grouped, plans, {f: f for f in images}, theory)
+        view = build_view(loaded, grouped, plans, _figure_src(loaded, plans), theory)
         if "html" in output.formats:
-            view = linked
-            if output.self_contained:
-                mime = "image/svg+xml" if output.figures == "svg" else "image/png"
-                src = {f: f"data:{mime};base64," + base64.b64encode(b).decode("ascii") for f, b in images.items()}
-                view = build_view(loaded, grouped, plans, src, theory)
-            else:
-                files.update(images)
             files["index.html"] = render_html(view, dirs).encode("utf-8")
         if "markdown" in output.formats:
-            files["report.md"] = render_markdown(linked, dirs).encode("utf-8")
-            files.update(images)
+            if output.self_contained:
+                view = build_view(loaded, grouped, plans, {p.file: p.file for p in plans}, theory)
+            files["report.md"] = render_markdown(view, dirs).encode("utf-8")
     except MarkupError as exc:
         raise StudyError([Problem(str(loaded.source.path), None, "", str(exc))]) from None
     return files
@@ -255,17 +284,24 @@ def build(
     loaded = load_study(study_path, limits)
     out_dir = Path(out) if out is not None else Path("build") / Path(study_path).stem
     check_replaceable(out_dir, [loaded.source.path, *data_files(loaded)])
-    problems = _text_problems(loaded, templates)
+    keys = BuildCache(
+        cache or NoCache(), loaded, DataFiles(limits), library_versions(), tuple(loaded.study.output.data)
+    )
+    report_key = keys.report_key(plan_figures(loaded), template_dirs(templates))
+    pages = keys.cache.get("reports", report_key) if report_key is not None else None
+    problems = _text_problems(loaded, templates) if pages is None else []  # cached pages were checked when made
     if problems:
         raise StudyError(problems)
-    data = loaded.study.output.data
-    keys = BuildCache(cache or NoCache(), loaded, DataFiles(limits), library_versions(), tuple(data))
     with OutputFolder(out_dir, __version__) as folder, _executor(jobs) as executor:
         results, book = _compute_and_write(loaded, executor, jobs, folder, keys, progress)
         grouped = group_by_case(results)
         plans, images = _draw_all(loaded, grouped, executor, keys, progress)
-        for rel, data in _report_files(loaded, grouped, plans, images, templates).items():
-            folder.write(rel, data)
+        if pages is None:
+            pages = _report_files(loaded, grouped, plans, templates)
+            if report_key is not None:
+                keys.cache.put("reports", report_key, pages)
+        for rel, content in {**_pages(loaded, pages, images), **_figure_files(loaded, images)}.items():
+            folder.write(rel, content)
         _finish_data(loaded, results, plans, book, folder)
     failed = _failed_checks(results)
     return BuildOutput(out_dir, len(results), len(plans), failed, keys.computed_runs, keys.drawn_figures)

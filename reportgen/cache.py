@@ -23,6 +23,8 @@ from pathlib import Path
 from typing import Any
 
 _MAGIC = b"reportgen-cache-1\n"
+KINDS = ("runs", "figures", "reports")
+"""What the cache holds: solved runs, drawn figures, rendered report pages."""
 
 
 def default_cache_dir() -> Path:
@@ -45,7 +47,7 @@ class CacheInfo:
     Attributes
     ----------
     folder : Path
-    runs, figures : int
+    runs, figures, reports : int
         Entries of each kind.
     size : int [bytes]
     """
@@ -53,6 +55,7 @@ class CacheInfo:
     folder: Path
     runs: int
     figures: int
+    reports: int
     size: int
 
 
@@ -115,13 +118,13 @@ class Cache:
 
     def info(self) -> CacheInfo:
         """Counts and size of the entries."""
-        counts = {kind: sum(1 for _ in (self.folder / kind).rglob("*.pickle")) for kind in ("runs", "figures")}
+        counts = {kind: sum(1 for _ in (self.folder / kind).rglob("*.pickle")) for kind in KINDS}
         size = sum(p.stat().st_size for p in self.folder.rglob("*.pickle")) if self.folder.exists() else 0
-        return CacheInfo(self.folder, counts["runs"], counts["figures"], size)
+        return CacheInfo(self.folder, counts["runs"], counts["figures"], counts["reports"], size)
 
     def clear(self) -> None:
         """Remove every entry (and nothing else: only the cache's own folders)."""
-        for kind in ("runs", "figures"):
+        for kind in KINDS:
             shutil.rmtree(self.folder / kind, ignore_errors=True)
 
 

@@ -9,6 +9,7 @@ runs it draws, the units, format and resolution. Anything else changing changes 
 
 from __future__ import annotations
 
+import hashlib
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -124,4 +125,22 @@ class BuildCache:
             study.units.model_dump_json(),
             study.output.figures,
             study.output.dpi,
+        )
+
+    def report_key(self, plans: list[FigurePlan], template_dirs: list[Path]) -> str | None:
+        """The key of the rendered pages: the study file, every run and figure key, the templates."""
+        runs = [self.run_key(run) for run in self.loaded.runs]
+        cases = {case.id: case for ch in self.loaded.study.chapters for case in ch.cases}
+        figures = [self.figure_key(p, cases[p.case_id].model_dump_json()) for p in plans]
+        if any(k is None for k in runs + figures):
+            return None
+        templates = sorted(
+            (str(path.relative_to(folder)), hashlib.sha256(path.read_bytes()).hexdigest())
+            for folder in template_dirs
+            for path in folder.rglob("*")
+            if path.is_file()
+        )
+        source = self.loaded.source
+        return digest(
+            "report", sorted(self.versions.items()), source.sha256, source.path.name, runs, figures, templates
         )

@@ -6,7 +6,6 @@ import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.integrate import cumulative_trapezoid
 
 from reportgen.analyses import time_history_figures as figs
 from reportgen.analyses.base import Analysis, ModalSummary, Peak, RunResult, peak_of, system_data
@@ -202,13 +201,18 @@ def _choose_method(case: TimeHistoryCase, system: SystemModel, samples: LoadSamp
     return "closed_form" if closed_form and system.classical and np.all(system.modes.omega > 0) else "exact"
 
 
+def _cumulative_trapezoid(y: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """Running integral of ``y`` over ``t`` by the trapezoidal rule, from 0 at ``t[0]``."""
+    return np.concatenate([[0.0], np.cumsum(0.5 * (y[1:] + y[:-1]) * np.diff(t))])
+
+
 def _energies(system: SystemModel, res: Response, p_eff: np.ndarray) -> Energies:
     """Kinetic, strain, dissipated and input energy; the input is the work of p_eff on u."""
     u, v, t = res.u, res.v, res.t
     kinetic = 0.5 * np.sum(v * (v @ system.M.T), axis=1)
     strain = 0.5 * np.sum(u * (u @ system.K.T), axis=1)
-    dissipated = cumulative_trapezoid(np.sum(v * (v @ system.C.T), axis=1), t, initial=0.0)
-    work = cumulative_trapezoid(np.sum(p_eff * v, axis=1), t, initial=0.0) + kinetic[0] + strain[0]
+    dissipated = _cumulative_trapezoid(np.sum(v * (v @ system.C.T), axis=1), t)
+    work = _cumulative_trapezoid(np.sum(p_eff * v, axis=1), t) + kinetic[0] + strain[0]
     return Energies(kinetic, strain, dissipated, work)
 
 

@@ -20,7 +20,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.linalg
 
 from reportgen.dynamics.oscillator import FloatArray
 
@@ -83,6 +82,8 @@ def expm_stack(a: FloatArray) -> FloatArray:
     """
     a = np.asarray(a, dtype=float)
     if a.ndim == 2:
+        import scipy.linalg  # imported when first needed
+
         return scipy.linalg.expm(a)
     shape = a.shape
     flat = a.reshape((-1,) + shape[-2:])

@@ -12,12 +12,18 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.linalg
 
 from reportgen.dynamics.oscillator import FloatArray
 
 #: an eigenvalue below this fraction of the largest is a rigid-body (zero-frequency) mode
 RIGID_BODY_TOLERANCE = 1e-10
+
+
+def _linalg():
+    """scipy.linalg, imported when first needed (a build from the cache solves nothing)."""
+    import scipy.linalg
+
+    return scipy.linalg
 
 
 @dataclass(frozen=True)
@@ -106,11 +112,11 @@ def _eigenpairs(M: FloatArray, K: FloatArray) -> tuple[FloatArray, FloatArray]:
         a = K * s[:, None] * s[None, :]
         off = np.diag(a, 1)
         if np.count_nonzero(np.triu(a, 2)) == 0 and np.count_nonzero(np.tril(a, -2)) == 0:
-            lam, psi = scipy.linalg.eigh_tridiagonal(np.diag(a).copy(), off.copy())
+            lam, psi = _linalg().eigh_tridiagonal(np.diag(a).copy(), off.copy())
         else:
-            lam, psi = scipy.linalg.eigh(a)
+            lam, psi = _linalg().eigh(a)
         return lam, psi * s[:, None]
-    return scipy.linalg.eigh(K, M)
+    return _linalg().eigh(K, M)
 
 
 def modal_damping_matrix(M: FloatArray, modes: ModalResult, zeta: FloatArray) -> FloatArray:

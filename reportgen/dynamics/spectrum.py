@@ -18,7 +18,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.optimize
 
 from reportgen.dynamics.closed_form import piece_response
 from reportgen.dynamics.discrete import foh_discretize, oscillator_state_matrices
@@ -205,6 +204,8 @@ def shock_spectrum(shape: str, duration_ratios: FloatArray, zeta: float = 0.0) -
         lo, hi = grid[max(k - 1, 0)], grid[min(k + 1, n - 1)]
         best_t, best = grid[k], values[k]
         if hi > lo:
+            import scipy.optimize  # imported when first needed
+
             opt = scipy.optimize.minimize_scalar(
                 lambda s: -abs(float(disp(s)[0])),
                 bounds=(lo, hi),

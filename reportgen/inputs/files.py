@@ -48,3 +48,12 @@ def check_inflated(data: bytes, name: str, limits: Limits = DEFAULT) -> None:
         raise DataFileError(f"{name}: cannot be read as a workbook (not a zip archive)") from None
     if inflated > limits.inflated_bytes:
         raise DataFileError(f"{name}: " + limits.exceeded("inflated_bytes", inflated, "the workbook's inflated size"))
+
+
+def column_letter(n: int) -> str:
+    """The spreadsheet name of the 1-based column ``n``: 1 -> A, 27 -> AA."""
+    letters = ""
+    while n > 0:
+        n, rest = divmod(n - 1, 26)
+        letters = chr(ord("A") + rest) + letters
+    return letters

@@ -21,9 +21,8 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from openpyxl.utils import get_column_letter
 
-from reportgen.inputs.files import DataFileError, check_inflated, read_checked
+from reportgen.inputs.files import DataFileError, check_inflated, column_letter, read_checked
 from reportgen.limits import DEFAULT, Limits
 
 WORKBOOKS = (".xlsx", ".xlsm", ".xls", ".ods")
@@ -99,7 +98,7 @@ def _workbook_cells(path: Path, data: bytes, sheet: str | None, limits: Limits) 
 
 
 def _cell_name(r: int, c: int) -> str:
-    return f"cell {get_column_letter(c)}{r}"
+    return f"cell {column_letter(c)}{r}"
 
 
 def _formula_at(path: Path, sheet_title: str, row: int, col: int) -> str | None:

@@ -19,7 +19,7 @@ from pathlib import Path
 from typing import IO, Any
 from xml.sax.saxutils import escape
 
-from openpyxl.utils import get_column_letter
+from reportgen.inputs.files import column_letter
 
 EXCEL_MAX_ROWS = 1_048_576
 """Rows of a worksheet at most (Excel's limit); longer data is cut there (the CSV holds all)."""
@@ -115,7 +115,7 @@ class WorkbookWriter:
                 if r > EXCEL_MAX_ROWS:
                     break
                 while len(letters) < len(row):
-                    letters.append(get_column_letter(len(letters) + 1))
+                    letters.append(column_letter(len(letters) + 1))
                 cells = "".join(_cell(f"{letters[c]}{r}", v) for c, v in enumerate(row))
                 out.write(f'<row r="{r}">{cells}</row>'.encode())
             out.write(b"</sheetData></worksheet>")
@@ -179,7 +179,7 @@ def sheet_xml(header: Sequence[str], texts: Sequence[Sequence[str]], finite: boo
     Infinite and NaN values (written ``inf``, ``nan``) become text cells, since a cell cannot hold
     them; ``finite=True`` says there are none (the fast path).
     """
-    letters = [get_column_letter(j + 1) for j in range(len(texts))]
+    letters = [column_letter(j + 1) for j in range(len(texts))]
     number = '<c r="{0}{1}"><v>{2}</v></c>'
     parts = [f'{_XML}<worksheet xmlns="{_MAIN}"><sheetData><row r="1">']
     parts += [_text_cell(f"{c}1", h) for c, h in zip(letters, header, strict=True)]
