@@ -3,9 +3,12 @@
 from __future__ import annotations
 
 import base64
+import dataclasses
 import multiprocessing
-from collections.abc import Callable
+import tempfile
+from collections.abc import Callable, Iterator
 from concurrent.futures import Executor, ProcessPoolExecutor, ThreadPoolExecutor
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -19,6 +22,7 @@ from reportgen.inputs import DataFiles
 from reportgen.limits import DEFAULT, Limits
 from reportgen.output import check_replaceable, json_bytes, library_versions, results_document, summary_rows
 from reportgen.output.outdir import OutputFolder
+from reportgen.output.pdf import print_pdf
 from reportgen.output.runs import RunFiles, run_files
 from reportgen.output.xlsx import WorkbookWriter
 from reportgen.report.figures import FigurePlan, plan_figures, render_figure
@@ -63,6 +67,35 @@ def data_files(loaded: LoadedStudy) -> set[Path]:
 
 WORKER_PRELOAD = ["reportgen.build", "reportgen.dynamics._kernels", "matplotlib.backends.backend_agg"]
 """Modules the fork server imports once, so that every worker starts with them loaded (and the kernels compiled)."""
+
+
+@contextmanager
+def _engine(jobs: int, scheduler: str | None) -> Iterator[tuple[Executor, int]]:
+    """The executor runs and figures go to, and how many tasks to keep in flight on it.
+
+    With ``scheduler``, a Dask ``distributed`` cluster: its workers need reportgen installed but not
+    the study's data files, which this process reads and sends as the runs' prepared inputs.
+    """
+    if scheduler is None:
+        with _executor(jobs) as pool:
+            yield pool, 2 * jobs
+        return
+    try:
+        from distributed import Client
+    except ImportError:
+        raise StudyError(
+            [Problem("--scheduler", None, "", "needs Dask distributed: pip install 'reportgen[distributed]'")]
+        ) from None
+    try:
+        client = Client(scheduler, timeout="5s")
+    except OSError as exc:
+        raise StudyError([Problem("--scheduler", None, "", f"cannot reach {scheduler}: {exc}")]) from None
+    try:
+        threads = max(1, sum(client.nthreads().values()))
+        with client.get_executor(pure=False) as pool:
+            yield pool, 2 * threads
+    finally:
+        client.close()
 
 
 def _executor(jobs: int) -> Executor:
@@ -125,6 +158,22 @@ def _draw_all(
     return plans, images
 
 
+PRINTED = "print.html"
+"""The page printed to report.pdf (index.html with the files beside it shown as names, not links)."""
+
+
+def _pdf(loaded: LoadedStudy, pages: dict[str, bytes], images: dict[str, bytes]) -> bytes:
+    """report.pdf, printed from a scratch copy of the page and its figures."""
+    with tempfile.TemporaryDirectory(prefix="reportgen-print-") as tmp:
+        scratch = Path(tmp)
+        for name, data in images.items():
+            (scratch / name).parent.mkdir(parents=True, exist_ok=True)
+            (scratch / name).write_bytes(data)
+        page = _pages(loaded, {"index.html": pages[PRINTED]}, images)["index.html"]
+        (scratch / "index.html").write_bytes(page)
+        return print_pdf(scratch / "index.html")
+
+
 def _figure_src(loaded: LoadedStudy, plans: list[FigurePlan]) -> dict[str, str]:
     """What each figure's ``src`` is in the HTML: its file, or the image itself when self-contained."""
     output = loaded.study.output
@@ -157,16 +206,19 @@ def _report_files(
     grouped: dict[str, list[RunResult]],
     plans: list[FigurePlan],
     templates: Path | None,
+    pdf: bool,
 ) -> dict[str, bytes]:
-    """index.html and report.md, as the study's output formats ask (figures not included)."""
+    """index.html, the page printed to report.pdf when asked, report.md if asked; figures not included."""
     output = loaded.study.output
     dirs = template_dirs(templates)
     theory = theory_dir(dirs)
     files: dict[str, bytes] = {}
     try:
         view = build_view(loaded, grouped, plans, _figure_src(loaded, plans), theory)
-        if "html" in output.formats:
-            files["index.html"] = render_html(view, dirs).encode("utf-8")
+        files["index.html"] = render_html(view, dirs).encode("utf-8")
+        if pdf:
+            printed = dataclasses.replace(view, links_to_files=False)
+            files[PRINTED] = render_html(printed, dirs).encode("utf-8")
         if "markdown" in output.formats:
             if output.self_contained:
                 view = build_view(loaded, grouped, plans, {p.file: p.file for p in plans}, theory)
@@ -192,7 +244,7 @@ def solve_for_report(run: Run, prepared: object, csv: bool, sheet: bool) -> tupl
 def _compute_and_write(
     loaded: LoadedStudy,
     executor: Executor,
-    jobs: int,
+    window: int,
     folder: OutputFolder,
     keys: BuildCache,
     progress: Progress | None,
@@ -214,7 +266,7 @@ def _compute_and_write(
                 counter,
                 solve_for_report,
                 (csv, sheets),
-                2 * jobs,
+                window,
                 keys.lookup,
                 keys.known,
             ):
@@ -276,10 +328,13 @@ def build(
     progress: Progress | None = None,
     limits: Limits = DEFAULT,
     cache: Cache | None = None,
+    scheduler: str | None = None,
+    pdf: bool = False,
 ) -> BuildOutput:
     """Build the report of a study into ``out`` (default ``build/<study stem>/``).
 
-    With a ``cache``, runs and figures whose inputs have not changed are taken from it.
+    With a ``cache``, runs and figures whose inputs have not changed are taken from it. With a
+    ``scheduler`` (a Dask distributed address), runs and figures are computed on that cluster.
     """
     loaded = load_study(study_path, limits)
     out_dir = Path(out) if out is not None else Path("build") / Path(study_path).stem
@@ -287,21 +342,28 @@ def build(
     keys = BuildCache(
         cache or NoCache(), loaded, DataFiles(limits), library_versions(), tuple(loaded.study.output.data)
     )
-    report_key = keys.report_key(plan_figures(loaded), template_dirs(templates))
+    wants_pdf = pdf or "pdf" in loaded.study.output.formats
+    report_key = keys.report_key(plan_figures(loaded), template_dirs(templates), wants_pdf)
     pages = keys.cache.get("reports", report_key) if report_key is not None else None
+    html = "html" in loaded.study.output.formats
     problems = _text_problems(loaded, templates) if pages is None else []  # cached pages were checked when made
     if problems:
         raise StudyError(problems)
-    with OutputFolder(out_dir, __version__) as folder, _executor(jobs) as executor:
-        results, book = _compute_and_write(loaded, executor, jobs, folder, keys, progress)
+    with OutputFolder(out_dir, __version__) as folder, _engine(jobs, scheduler) as (executor, window):
+        results, book = _compute_and_write(loaded, executor, window, folder, keys, progress)
         grouped = group_by_case(results)
         plans, images = _draw_all(loaded, grouped, executor, keys, progress)
         if pages is None:
-            pages = _report_files(loaded, grouped, plans, templates)
+            pages = _report_files(loaded, grouped, plans, templates, wants_pdf)
             if report_key is not None:
                 keys.cache.put("reports", report_key, pages)
-        for rel, content in {**_pages(loaded, pages, images), **_figure_files(loaded, images)}.items():
+        written = {
+            k: v for k, v in _pages(loaded, pages, images).items() if k == "report.md" or (html and k == "index.html")
+        }
+        for rel, content in {**written, **_figure_files(loaded, images)}.items():
             folder.write(rel, content)
+        if wants_pdf:
+            folder.write("report.pdf", _pdf(loaded, pages, images))
         _finish_data(loaded, results, plans, book, folder)
     failed = _failed_checks(results)
     return BuildOutput(out_dir, len(results), len(plans), failed, keys.computed_runs, keys.drawn_figures)

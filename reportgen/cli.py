@@ -19,6 +19,19 @@ from reportgen.errors import StudyError
 from reportgen.limits import DEFAULT, Limits
 
 
+def _jobs(value: str) -> int:
+    """``--jobs``: a whole number of at least 1, or ``auto`` for the CPUs this process may use."""
+    if value == "auto":
+        return max(1, len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1)
+    try:
+        jobs = int(value)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number or auto, got {value!r}") from None
+    if jobs < 1:
+        raise argparse.ArgumentTypeError(f"must be at least 1, got {jobs}")
+    return jobs
+
+
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="reportgen", description="Structural-dynamics reports from YAML studies.")
     parser.add_argument("--version", action="version", version=f"reportgen {__version__}")
@@ -26,7 +39,9 @@ def _parser() -> argparse.ArgumentParser:
     b = sub.add_parser("build", help="compute every case and write the report")
     b.add_argument("study", type=Path, help="the study file (YAML)")
     b.add_argument("-o", "--out", type=Path, default=None, help="output folder (default build/<study stem>/)")
-    b.add_argument("--jobs", type=int, default=1, metavar="N", help="compute and draw in N processes")
+    b.add_argument(
+        "--jobs", type=_jobs, default=1, metavar="N|auto", help="compute and draw in N processes (auto: one per CPU)"
+    )
     b.add_argument("--quiet", action="store_true", help="print nothing on success")
     b.add_argument(
         "--strict", action="store_true", help="exit 1 when a check of the study fails (the report is still written)"
@@ -35,6 +50,13 @@ def _parser() -> argparse.ArgumentParser:
         "--cache", type=Path, default=None, metavar="DIR", help="cache of runs and figures (default: the user cache)"
     )
     b.add_argument("--no-cache", action="store_true", help="compute and draw everything; read and write no cache")
+    b.add_argument(
+        "--scheduler",
+        default=None,
+        metavar="ADDR",
+        help="compute on a Dask distributed cluster (pip install 'reportgen[distributed]')",
+    )
+    b.add_argument("--pdf", action="store_true", help="also write report.pdf (as output.formats: [pdf])")
     c = sub.add_parser("cache", help="show or clear the cache of runs and figures")
     c.add_argument("action", choices=["info", "clear"])
     c.add_argument("--cache", type=Path, default=None, metavar="DIR", help="the cache folder (default: the user cache)")
@@ -121,7 +143,15 @@ def _build(args: argparse.Namespace, limits: Limits, progress: _Progress) -> int
 
     cache = NoCache() if args.no_cache else Cache(args.cache or default_cache_dir())
     result = build(
-        args.study, args.out, jobs=args.jobs, templates=args.templates, progress=progress, limits=limits, cache=cache
+        args.study,
+        args.out,
+        jobs=args.jobs,
+        templates=args.templates,
+        progress=progress,
+        limits=limits,
+        cache=cache,
+        scheduler=args.scheduler,
+        pdf=args.pdf,
     )
     progress.close()
     if not args.quiet:
@@ -149,8 +179,6 @@ def main(argv: list[str] | None = None) -> int:
     if args.command == "cache":
         return _cache_command(args)
     limits = _limits(parser, args)
-    if args.command == "build" and args.jobs < 1:
-        parser.error(f"--jobs must be at least 1, got {args.jobs}")
     if args.templates is not None and not args.templates.is_dir():
         parser.error(f"--templates {args.templates}: no such folder")
     progress = _Progress(args.command == "build" and not args.quiet and sys.stderr.isatty())

@@ -127,7 +127,7 @@ class BuildCache:
             study.output.dpi,
         )
 
-    def report_key(self, plans: list[FigurePlan], template_dirs: list[Path]) -> str | None:
+    def report_key(self, plans: list[FigurePlan], template_dirs: list[Path], printed: bool) -> str | None:
         """The key of the rendered pages: the study file, every run and figure key, the templates."""
         runs = [self.run_key(run) for run in self.loaded.runs]
         cases = {case.id: case for ch in self.loaded.study.chapters for case in ch.cases}

@@ -110,6 +110,10 @@ class ReportView:
     conclusions_md: str
     references: list[str]
     appendices: list[AppendixView]
+    print_title_css: str = '""'
+    """The title as a CSS string, for the running header of printed pages."""
+    links_to_files: bool = True
+    """Whether files beside the report (the CSV data) are links (not in print: a PDF has no folder)."""
 
 
 def _flatten(prefix: str, value: Any, rows: list[tuple[str, str]]) -> None:
@@ -154,6 +158,11 @@ def listing_yaml(data: Any) -> str:
 def _matrix_latex(name: str, mat: np.ndarray) -> str:
     rows = r" \\ ".join(" & ".join(f"{x:.5g}" for x in row) for row in mat)
     return rf"\mathbf{{{name}}} = \begin{{bmatrix}} {rows} \end{{bmatrix}}"
+
+
+def css_string(text: str) -> str:
+    """``text`` as a quoted CSS string, every character but letters, digits and spaces escaped."""
+    return '"' + "".join(c if (c.isalnum() and c.isascii()) or c == " " else f"\\{ord(c):06x}" for c in text) + '"'
 
 
 def _matrices(results: list[RunResult]) -> tuple[str, str]:
@@ -271,4 +280,5 @@ def build_view(
         conclusions_md=markup.to_markdown(study.conclusions),
         references=list(study.references),
         appendices=appendices,
+        print_title_css=css_string(study.title),
     )

@@ -38,8 +38,8 @@ class Units(StudyModel):
 class Output(StudyModel):
     """What the build writes."""
 
-    formats: Annotated[list[Literal["html", "markdown"]], Field(min_length=1)] = ["html", "markdown"]
-    """Report formats."""
+    formats: Annotated[list[Literal["html", "markdown", "pdf"]], Field(min_length=1)] = ["html", "markdown"]
+    """Report formats (``pdf``: printed from the HTML by headless Chromium or Chrome)."""
     figures: Literal["png", "svg"] = "png"
     """Figure file format."""
     data: list[Literal["csv", "xlsx", "json"]] = ["csv", "xlsx", "json"]
