@@ -370,7 +370,8 @@ def build(
 
 
 def _text_problems(loaded: LoadedStudy, templates: Path | None) -> list[Problem]:
-    return markup_problems(loaded, number_report(loaded, plan_figures(loaded)), theory_dir(template_dirs(templates)))
+    theory = theory_dir(template_dirs(templates))
+    return markup_problems(loaded, number_report(loaded, plan_figures(loaded), theory), theory)
 
 
 def validate(study_path: str | Path, limits: Limits = DEFAULT, templates: Path | None = None) -> LoadedStudy:

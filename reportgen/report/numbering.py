@@ -19,26 +19,6 @@ from reportgen.study import LoadedStudy
 from reportgen.study.document import Chapter
 from reportgen.study.source import PathKey
 
-THEORY_TITLES = {
-    "sdof_free": "Free vibration of a single degree of freedom",
-    "sdof_harmonic": "Response to harmonic force",
-    "sdof_step": "Response to a step force",
-    "sdof_ramp": "Response to a ramp force",
-    "sdof_pulse": "Response to pulses",
-    "general_loading": "Arbitrary loads: the exact piecewise-linear solution",
-    "ground_motion": "Ground motion",
-    "time_stepping": "Time-stepping methods",
-    "mdof_equations": "Equations of motion of many degrees of freedom",
-    "modal_analysis": "Natural modes",
-    "mdof_free": "Free vibration by modal superposition",
-    "mdof_forced": "Forced vibration of many degrees of freedom",
-    "damping_models": "Damping models",
-    "frequency_response": "Frequency response",
-    "response_spectrum": "Response spectrum",
-    "shock_spectrum": "Shock spectrum",
-}
-"""Every theory topic (``templates/theory/<topic>.md``) and its section title."""
-
 
 @dataclass
 class Numbering:
@@ -52,7 +32,7 @@ class Numbering:
     tables : dict of (case id, n) -> (number, anchor)
         The n-th table (from 1) of each case.
     theory_by_chapter : list of list of str
-        Theory topics each chapter introduces.
+        Theory topics each chapter presents (in its Theory section, after its cases).
     """
 
     targets: dict[tuple[str, str, int], Target] = field(default_factory=dict)
@@ -61,19 +41,35 @@ class Numbering:
     theory_by_chapter: list[list[str]] = field(default_factory=list)
 
 
-def chapter_topics(chapter: Chapter, seen: set[str]) -> list[str]:
-    """Theory topics a chapter introduces (each topic once in the report, where first needed)."""
-    topics: list[str] = []
-    for case in chapter.cases:
-        for topic in ANALYSES[case.analysis].theory_topics(case):
-            if topic not in seen:
-                seen.add(topic)
-                topics.append(topic)
-    return topics
+def topic_path(theory_dirs: list[Path], topic: str) -> Path:
+    """The text of a theory topic: the first of ``theory_dirs`` (a ``--templates`` folder first) that has it."""
+    for folder in theory_dirs:
+        if (folder / f"{topic}.md").is_file():
+            return folder / f"{topic}.md"
+    return theory_dirs[-1] / f"{topic}.md"
 
 
-def number_report(loaded: LoadedStudy, plans: list[FigurePlan]) -> Numbering:
-    """Number sections, figures and tables chapter by chapter."""
+def chapter_topics(chapter: Chapter, setting: object, seen: set[str], theory_dirs: list[Path] | None) -> list[str]:
+    """Theory topics a chapter presents: by ``setting`` (``auto``: what its cases need, each topic once in
+    the report, where first needed; ``off``; or the listed topics), without topics whose text is empty."""
+    if setting == "off":
+        return []
+    if isinstance(setting, list):
+        topics = list(dict.fromkeys(setting))
+    else:
+        topics = []
+        for case in chapter.cases:
+            for topic in ANALYSES[case.analysis].theory_topics(case):
+                if topic not in seen:
+                    seen.add(topic)
+                    topics.append(topic)
+    if theory_dirs is None:
+        return topics
+    return [t for t in topics if topic_path(theory_dirs, t).read_text(encoding="utf-8").strip()]
+
+
+def number_report(loaded: LoadedStudy, plans: list[FigurePlan], theory_dirs: list[Path] | None = None) -> Numbering:
+    """Number sections, figures and tables chapter by chapter: the cases first, then the Theory section."""
     out = Numbering()
     for plan in plans:
         same_case = out.plans_by_case.setdefault(plan.case_id, [])
@@ -81,10 +77,10 @@ def number_report(loaded: LoadedStudy, plans: list[FigurePlan]) -> Numbering:
         out.targets[("fig", plan.case_id, len(same_case))] = Target(f"Fig {plan.number}", plan.anchor)
     seen: set[str] = set()
     for ci, chapter in enumerate(loaded.study.chapters, start=1):
-        topics = chapter_topics(chapter, seen)
-        out.theory_by_chapter.append(topics)
+        setting = chapter.theory if chapter.theory is not None else loaded.study.theory
+        out.theory_by_chapter.append(chapter_topics(chapter, setting, seen, theory_dirs))
         table_no = 0
-        for si, case in enumerate(chapter.cases, start=len(topics) + 1):
+        for si, case in enumerate(chapter.cases, start=1):
             out.targets[("sec", case.id, 1)] = Target(f"Section {ci}.{si}", case.id)
             count = ANALYSES[case.analysis].table_count + (1 if case.checks else 0)
             for k in range(1, count + 1):
@@ -109,7 +105,7 @@ def study_texts(loaded: LoadedStudy) -> Iterator[tuple[PathKey, str | None]]:
     yield ("conclusions",), study.conclusions
 
 
-def markup_problems(loaded: LoadedStudy, numbering: Numbering, theory_dir: Path) -> list[Problem]:
+def markup_problems(loaded: LoadedStudy, numbering: Numbering, theory_dirs: list[Path]) -> list[Problem]:
     """Every text that does not render (bad LaTeX, a reference to nothing), located at its key or file."""
     renderer = MarkdownRenderer(numbering.targets)
     problems = []
@@ -119,7 +115,7 @@ def markup_problems(loaded: LoadedStudy, numbering: Numbering, theory_dir: Path)
         except MarkupError as exc:
             problems.append(loaded.source.problem(where, str(exc)))
     for topic in sorted({t for topics in numbering.theory_by_chapter for t in topics}):
-        path = theory_dir / f"{topic}.md"
+        path = topic_path(theory_dirs, topic)
         try:
             renderer.to_html(path.read_text(encoding="utf-8"))
         except MarkupError as exc:

@@ -41,12 +41,9 @@ def _environment(dirs: list[Path], **options: object) -> jinja2.Environment:
     )
 
 
-def theory_dir(dirs: list[Path], topic_file: str = "sdof_free.md") -> Path:
-    """The first folder of ``dirs`` holding the theory texts."""
-    for d in dirs:
-        if (d / "theory" / topic_file).exists():
-            return d / "theory"
-    return dirs[-1] / "theory"
+def theory_dir(dirs: list[Path]) -> list[Path]:
+    """The folders of theory texts, in search order: a topic's text is the first one found."""
+    return [d / "theory" for d in dirs]
 
 
 def _md_finalize(value: object) -> object:

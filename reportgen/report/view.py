@@ -18,9 +18,9 @@ from reportgen.analyses import ANALYSES, RunResult, check_table
 from reportgen.present import ReportTable, fmt
 from reportgen.report.figures import FigurePlan
 from reportgen.report.markup import MarkdownRenderer
-from reportgen.report.numbering import THEORY_TITLES, Numbering, number_report
+from reportgen.report.numbering import Numbering, number_report, topic_path
 from reportgen.study import AnyCase, LoadedStudy
-from reportgen.study.document import Chapter
+from reportgen.study.document import THEORY_TITLES, Chapter
 
 SKIP_SETTINGS = {"id", "title", "description", "caption", "plots", "layout", "xlim", "labels"}
 
@@ -79,6 +79,9 @@ class ChapterView:
     sections: list[CaseSection]
     closing_html: str
     closing_md: str
+    theory_number: str = ""
+    """Number of the chapter's Theory section (after its cases), whose subsections are ``theory``."""
+    theory_anchor: str = ""
 
 
 @dataclass
@@ -217,24 +220,26 @@ def _case_section(ctx: _Context, ci: int, si: int, case: AnyCase, raw: dict[str,
     )
 
 
-def _theory_section(ctx: _Context, theory_dir: Path, number: str, topic: str) -> TheorySection:
-    text = (theory_dir / f"{topic}.md").read_text(encoding="utf-8")
+def _theory_section(ctx: _Context, theory_dirs: list[Path], number: str, topic: str) -> TheorySection:
+    text = topic_path(theory_dirs, topic).read_text(encoding="utf-8")
     anchor = "theory-" + topic.replace("_", "-")
     return TheorySection(number, anchor, THEORY_TITLES[topic], ctx.markup.to_html(text), ctx.markup.to_markdown(text))
 
 
-def _chapter_view(ctx: _Context, ci: int, chapter: Chapter, theory_dir: Path) -> ChapterView:
+def _chapter_view(ctx: _Context, ci: int, chapter: Chapter, theory_dir: list[Path]) -> ChapterView:
     markup = ctx.markup
     markup.chapter = str(ci)
     intro_html, intro_md = markup.to_html(chapter.intro), markup.to_markdown(chapter.intro)
-    topics = ctx.numbering.theory_by_chapter[ci - 1]
-    theory = [_theory_section(ctx, theory_dir, f"{ci}.{k}", t) for k, t in enumerate(topics, start=1)]
     raw_cases = ctx.loaded.source.data["chapters"][ci - 1].get("cases", [])
-    sections = [_case_section(ctx, ci, len(theory) + 1 + j, case, raw_cases[j]) for j, case in enumerate(chapter.cases)]
+    sections = [_case_section(ctx, ci, 1 + j, case, raw_cases[j]) for j, case in enumerate(chapter.cases)]
+    theory_number = f"{ci}.{len(sections) + 1}"
+    topics = ctx.numbering.theory_by_chapter[ci - 1]
+    theory = [_theory_section(ctx, theory_dir, f"{theory_number}.{k}", t) for k, t in enumerate(topics, start=1)]
     closing_html, closing_md = markup.to_html(chapter.closing), markup.to_markdown(chapter.closing)
     return ChapterView(
-        ci, f"chapter-{ci}", chapter.title, intro_html, intro_md, theory, sections, closing_html, closing_md
-    )
+        ci, f"chapter-{ci}", chapter.title, intro_html, intro_md, theory, sections, closing_html, closing_md,
+        theory_number, f"chapter-{ci}-theory",
+    )  # fmt: skip
 
 
 def _appendices(ctx: _Context) -> list[AppendixView]:
@@ -255,11 +260,11 @@ def build_view(
     grouped: dict[str, list[RunResult]],
     plans: list[FigurePlan],
     figure_src: dict[str, str],
-    theory_dir: Path,
+    theory_dir: list[Path],
 ) -> ReportView:
     """Number everything, resolve cross-references and render all Markdown."""
     study = loaded.study
-    numbering = number_report(loaded, plans)
+    numbering = number_report(loaded, plans, theory_dir)
     ctx = _Context(loaded, grouped, numbering, figure_src, MarkdownRenderer(numbering.targets))
     chapters = [_chapter_view(ctx, ci, ch, theory_dir) for ci, ch in enumerate(study.chapters, start=1)]
     ctx.markup.chapter = ""

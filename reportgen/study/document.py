@@ -50,6 +50,29 @@ class Output(StudyModel):
     """Resolution of PNG figures."""
 
 
+THEORY_TITLES = {
+    "sdof_free": "Free vibration of a single degree of freedom",
+    "sdof_harmonic": "Response to harmonic force",
+    "sdof_step": "Response to a step force",
+    "sdof_ramp": "Response to a ramp force",
+    "sdof_pulse": "Response to pulses",
+    "general_loading": "Arbitrary loads: the exact piecewise-linear solution",
+    "ground_motion": "Ground motion",
+    "time_stepping": "Time-stepping methods",
+    "mdof_equations": "Equations of motion of many degrees of freedom",
+    "modal_analysis": "Natural modes",
+    "mdof_free": "Free vibration by modal superposition",
+    "mdof_forced": "Forced vibration of many degrees of freedom",
+    "damping_models": "Damping models",
+    "frequency_response": "Frequency response",
+    "response_spectrum": "Response spectrum",
+    "shock_spectrum": "Shock spectrum",
+}
+"""Every theory topic (``templates/theory/<topic>.md``) and its section title."""
+TheoryTopic = Literal[tuple(THEORY_TITLES)]  # type: ignore[valid-type]
+Theory = Literal["auto", "off"] | list[TheoryTopic]
+
+
 class Chapter(StudyModel):
     """A numbered chapter: an introduction and its cases."""
 
@@ -61,6 +84,9 @@ class Chapter(StudyModel):
     """The chapter's cases."""
     closing: str | None = None
     """Markdown printed after the cases."""
+    theory: Theory | None = None
+    """Theory of this chapter: ``auto`` (what its cases need, each topic once in the report), ``off``, or a
+    list of topics; default the study's ``theory``."""
 
 
 class Appendix(StudyModel):
@@ -111,6 +137,9 @@ class Study(StudyModel):
     """Reference list."""
     appendices: list[Appendix] = []
     """Lettered appendices."""
+    theory: Theory = "auto"
+    """Theory sections: ``auto`` (what the cases need, under each chapter's own Theory section), ``off``, or a
+    list of topics for every chapter."""
 
     @model_validator(mode="after")
     def _check_study(self) -> Study:
