@@ -252,6 +252,28 @@ def column_names(n: int, ground: bool) -> list[str]:
     return names + (["ag"] + [f"a_total{s}" for s in suffixes] if ground else [])
 
 
+def _stepped(system: SystemModel, prepared: TimeHistoryInputs, newmark: tuple[float, float]) -> Response:
+    """The response by a time-stepping method, on the solver's sub-steps, with the load's steps superposed.
+
+    A load that jumps at a sample (a table's start or end) is its continuous part plus steps; a step
+    from sample ``k`` on is a constant load from there, which the recurrence solves exactly from rest.
+    """
+    grid, samples, m = prepared.grid, prepared.samples, prepared.samples.refine
+    dt, count = grid.dt / m, (grid.n - 1) * m + 1
+    force = samples.force if samples.solve_force is None else samples.solve_force
+    options = {"method": prepared.method, "newmark": newmark}
+    res = system.linear.response(dt, count, force=force, ground=samples.ground, u0=prepared.u0, v0=prepared.v0,
+                                 t_start=grid.start, **options)  # fmt: skip
+    u, v, a = res.u.copy(), res.v.copy(), res.a.copy()
+    for k, step in samples.jumps:
+        tail = system.linear.response(dt, count - k, force=np.tile(step, (count - k, 1)), **options)
+        u[k:] += tail.u
+        v[k:] += tail.v
+        a[k:] += tail.a
+    t = grid.start + grid.dt * np.arange(grid.n)
+    return Response(t, u[::m], v[::m], a[::m], res.ground, None, res.route)
+
+
 def _columns(t: np.ndarray, res: Response, samples: LoadSamples) -> dict[str, np.ndarray]:
     ground = samples.ground is not None
     series = [t] + [x[:, i] for x in (res.u, res.v, res.a, samples.force) for i in range(x.shape[1])]
@@ -306,17 +328,7 @@ class TimeHistoryAnalysis(Analysis):
             if method == "closed_form":
                 res = system.linear.closed_form_response(t, samples.analytic, prepared.u0, prepared.v0)
             else:
-                res = system.linear.response(
-                    grid.dt,
-                    grid.n,
-                    force=samples.force,
-                    ground=samples.ground,
-                    u0=prepared.u0,
-                    v0=prepared.v0,
-                    method=method,
-                    newmark=case.newmark_parameters,
-                    t_start=grid.start,
-                )
+                res = _stepped(system, prepared, case.newmark_parameters)
         except MethodError as exc:
             raise CaseError(("method",), str(exc)) from None
         columns = _columns(t, res, samples)

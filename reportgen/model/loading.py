@@ -17,7 +17,6 @@ from reportgen.errors import CaseError
 from reportgen.inputs import DataFileError, DataFiles, DataSource, Table, parse_expression
 from reportgen.study.document import TimeGrid
 from reportgen.study.loadings import (
-    ExpressionLoading,
     FreeLoading,
     GroundLoading,
     HarmonicLoading,
@@ -104,6 +103,13 @@ class LoadSamples:
         Statements for the report (resampling, provenance).
     sources : list of DataSource
         Provenance of data files.
+    refine : int
+        Sub-steps per grid step the solution takes (so that every table breakpoint is a sample).
+    solve_force : ndarray ((N - 1) * refine + 1, n) or None
+        The load the solver takes, continuous and linear between its samples; None: ``force``.
+    jumps : list of (int, ndarray (n,))
+        Steps of the load at solver samples: ``J`` added from sample ``k`` on (a table's start and end).
+        The load is ``solve_force`` plus these steps; each is solved exactly from its sample on.
     """
 
     force: np.ndarray
@@ -112,15 +118,9 @@ class LoadSamples:
     closed_form: bool = True
     notes: list[str] = field(default_factory=list)
     sources: list[DataSource] = field(default_factory=list)
-
-
-def _resolve(base_dir: Path, name: str, where: tuple[str | int, ...]) -> Path:
-    """A study's path resolved against the study file's folder; ``where`` is its key path in the case."""
-    path = Path(name)
-    path = path if path.is_absolute() else base_dir / path
-    if not path.exists():
-        raise CaseError(where, f"file not found: {path}")
-    return path
+    refine: int = 1
+    solve_force: np.ndarray | None = None
+    jumps: list[tuple[int, np.ndarray]] = field(default_factory=list)
 
 
 def read_ground_record(loading: GroundLoading, files: DataFiles) -> GroundMotion:
@@ -165,9 +165,21 @@ def read_ground_record(loading: GroundLoading, files: DataFiles) -> GroundMotion
     return GroundMotion(table.values[:, 0] * factor, dt, [note, *source.notes()], source)
 
 
-def _table_force(
-    loading: TableLoading, t: np.ndarray, n: int, path: KeyPath, files: DataFiles
-) -> tuple[np.ndarray, DataSource]:
+MAX_REFINE = 64
+"""Sub-steps per grid step at most, to put a table's breakpoints on the solver's samples."""
+
+
+@dataclass(frozen=True)
+class _TableLoad:
+    """A table's load: breakpoint times [s] and values (N, k), scaled, with how it ends."""
+
+    times: np.ndarray
+    values: np.ndarray
+    hold: bool
+    source: DataSource
+
+
+def _read_table_load(loading: TableLoading, n: int, path: KeyPath, files: DataFiles) -> _TableLoad:
     columns = loading.columns if loading.columns is not None else list(range(1, n + 2))
     table = read_case_table(loading.file, loading.sheet, columns, (*path, "file"), files)
     if table.values.shape[1] != n:
@@ -176,31 +188,51 @@ def _table_force(
             f"{table.source}: {table.values.shape[1]} force column(s) for a system "
             f"with {n} DoF (give a time column and one force column per DoF)",
         )
-    times = table.time + loading.t0
-    out = np.empty((t.size, n))
-    for j in range(n):
-        right = table.values[-1, j] if loading.hold else 0.0
-        out[:, j] = np.interp(t, times, table.values[:, j], left=0.0, right=right) * loading.scale
-    out[t < times[0]] = 0.0
-    return out, DataSource(table.source, table.sha256, int(table.time.size), read_as=table.notes)
+    source = DataSource(table.source, table.sha256, int(table.time.size), read_as=table.notes)
+    return _TableLoad(table.time + loading.t0, table.values * loading.scale, loading.hold, source)
 
 
-def _force(
-    loading, t: np.ndarray, omega_1: float, path: KeyPath, files: DataFiles
-) -> tuple[np.ndarray, AnalyticLoad | None, DataSource | None]:
+def _refinement(grid: TimeGrid, tables: list[_TableLoad], limit: int) -> int:
+    """The fewest sub-steps per grid step that put every breakpoint inside the grid on a sample (0: none)."""
+    inside = [tab.times[(tab.times > grid.start) & (tab.times < grid.end)] for tab in tables]
+    x = (np.concatenate(inside) - grid.start) / grid.dt if inside else np.zeros(0)
+    for m in range(1, min(MAX_REFINE, limit) + 1):
+        if np.all(np.abs(x * m - np.round(x * m)) <= 1e-7 * np.maximum(1.0, x * m)):
+            return m
+    return 0
+
+
+def _table_samples(tab: _TableLoad, t: np.ndarray, t_solve: np.ndarray) -> tuple[np.ndarray, np.ndarray, list]:
+    """The load at the output samples, the continuous load the solver takes, and the steps at its ends."""
+    ends = tab.values[-1] if tab.hold else np.zeros(tab.values.shape[1])
+    shown = np.column_stack(
+        [np.interp(t, tab.times, tab.values[:, j], left=0.0, right=ends[j]) for j in range(tab.values.shape[1])]
+    )
+    shown[t < tab.times[0]] = 0.0
+    solve = np.column_stack(
+        [np.interp(t_solve, tab.times, tab.values[:, j]) for j in range(tab.values.shape[1])]
+    )  # held before the first and after the last breakpoint: the steps below make the rest
+    jumps = []
+    first = int(np.searchsorted(t_solve, tab.times[0] - 1e-9 * (t_solve[1] - t_solve[0])))
+    if first > 0 and np.any(tab.values[0]):
+        jumps += [(0, -tab.values[0]), (first, tab.values[0])]
+    last = int(np.searchsorted(t_solve, tab.times[-1] - 1e-9 * (t_solve[1] - t_solve[0])))
+    if not tab.hold and last < t_solve.size - 1 and np.any(tab.values[-1]):
+        jumps.append((last, -tab.values[-1]))
+    return shown, solve, jumps
+
+
+def _force(loading, t: np.ndarray, omega_1: float, path: KeyPath) -> tuple[np.ndarray, AnalyticLoad | None]:
+    """A force loading other than a table sampled at ``t``, and its closed form if it has one."""
     if isinstance(loading, HarmonicLoading | StepLoading | RampLoading | PulseLoading):
         load = analytic_load(loading, omega_1)
-        return load.sample(t), load, None
-    if isinstance(loading, ExpressionLoading):
-        expr = parse_expression(loading.expr)
-        values = expr(t - loading.t0)
-        values = np.where(t >= loading.t0, values, 0.0)
-        if not np.all(np.isfinite(values)):
-            k = int(np.argmax(~np.isfinite(values)))
-            raise CaseError(path + ("expr",), f"the formula is not finite at t = {t[k]:g} s ({values[k]})")
-        return values, None, None
-    table, source = _table_force(loading, t, 1, path, files)
-    return table[:, 0], None, source
+        return load.sample(t), load
+    expr = parse_expression(loading.expr)
+    values = np.where(t >= loading.t0, expr(t - loading.t0), 0.0)
+    if not np.all(np.isfinite(values)):
+        k = int(np.argmax(~np.isfinite(values)))
+        raise CaseError(path + ("expr",), f"the formula is not finite at t = {t[k]:g} s ({values[k]})")
+    return values, None
 
 
 def sample_loading(loading, grid: TimeGrid, n: int, omega_1: float, files: DataFiles) -> LoadSamples:
@@ -226,34 +258,67 @@ def sample_loading(loading, grid: TimeGrid, n: int, omega_1: float, files: DataF
         elif grid.end < rec_t[-1] - 1e-12:
             notes.append(f"The time grid ends at t = {grid.end:g} s, before the record does (t = {rec_t[-1]:g} s).")
         return LoadSamples(np.zeros((grid.n, n)), ground, {}, False, notes, [motion.source])
-    loads = loading.loads if isinstance(loading, PerDofLoading) else None
-    if loads is None and isinstance(loading, TableLoading) and n > 1:
-        force, source = _table_force(loading, t, n, ("loading",), files)
-        return LoadSamples(force, None, {}, False, source.notes(), [source])
-    if loads is None:
-        if n > 1:
-            raise CaseError(("loading",), f"a many-DoF system needs loading.loads: {{dof: loading}} (it has {n} DoF)")
-        loads = {1: loading}
-    force = np.zeros((grid.n, n))
-    out = LoadSamples(force)
-    for dof, spec in loads.items():
-        path = ("loading", "loads", dof) if isinstance(loading, PerDofLoading) else ("loading",)
-        if dof > n:
-            raise CaseError(path, f"DoF {dof} does not exist: the system has {n} DoF")
+    return _force_samples(loading, grid, n, omega_1, files)
+
+
+def _force_specs(loading, n: int) -> list[tuple[list[int], object, KeyPath]]:
+    """The force loadings of a run: (0-based DoFs, loading, key path)."""
+    if isinstance(loading, PerDofLoading):
+        return [([dof - 1], spec, ("loading", "loads", dof)) for dof, spec in loading.loads.items()]
+    if isinstance(loading, TableLoading):
+        return [(list(range(n)), loading, ("loading",))]
+    if n > 1:
+        raise CaseError(("loading",), f"a many-DoF system needs loading.loads: {{dof: loading}} (it has {n} DoF)")
+    return [([0], loading, ("loading",))]
+
+
+def _force_samples(loading, grid: TimeGrid, n: int, omega_1: float, files: DataFiles) -> LoadSamples:
+    """Forces at the grid; where a table's breakpoints fall between samples, on sub-steps for the solver."""
+    specs = _force_specs(loading, n)
+    for dofs, spec, path in specs:
+        if dofs[-1] >= n:
+            raise CaseError(path, f"DoF {dofs[-1] + 1} does not exist: the system has {n} DoF")
         if spec.t0 < grid.start:
             raise CaseError(
                 path + ("t0",), f"t0 = {spec.t0:g} s is before the start of the time grid ({grid.start:g} s)"
             )
-        values, analytic, source = _force(spec, t, omega_1, path, files)
-        force[:, dof - 1] = values
+    tables = {i: _read_table_load(spec, len(dofs), path, files) for i, (dofs, spec, path) in enumerate(specs)
+              if isinstance(spec, TableLoading)}  # fmt: skip
+    m = _refinement(grid, list(tables.values()), max(1, files.limits.run_values // max(1, grid.n * n)))
+    out = LoadSamples(np.zeros((grid.n, n)), refine=max(m, 1))
+    t = grid.start + grid.dt * np.arange(grid.n)
+    t_solve = grid.start + grid.dt / out.refine * np.arange((grid.n - 1) * out.refine + 1)
+    solve = np.zeros((t_solve.size, n))
+    for i, (dofs, spec, path) in enumerate(specs):
+        if i in tables:
+            shown, continuous, jumps = _table_samples(tables[i], t, t_solve)
+            out.force[:, dofs], solve[:, dofs] = shown, continuous
+            out.jumps += [(k, _spread(j, dofs, n)) for k, j in jumps]
+            out.sources.append(tables[i].source)
+            out.closed_form = False
+            continue
+        out.force[:, dofs[0]], analytic = _force(spec, t, omega_1, path)
+        solve[:, dofs[0]] = _force(spec, t_solve, omega_1, path)[0] if out.refine > 1 else out.force[:, dofs[0]]
         if analytic is None:
             out.closed_form = False
         else:
-            out.analytic[dof - 1] = analytic
-        if source is not None:
-            out.sources.append(source)
+            out.analytic[dofs[0]] = analytic
+    out.solve_force = solve if (out.refine > 1 or out.jumps) else None
+    if tables and m == 0:
+        out.notes.append("The table's breakpoints fall between the samples of the time grid: the load is taken "
+                         "at the samples, linear between them; choose dt to include the breakpoints for an exact "
+                         "solution.")  # fmt: skip
+    elif m > 1:
+        out.notes.append(f"The table's breakpoints fall between the grid samples: the solution takes {m} sub-steps "
+                         "per step, so that the load is exact (linear between breakpoints).")  # fmt: skip
     out.notes.extend(note for source in out.sources for note in source.notes())
     return out
+
+
+def _spread(values: np.ndarray, dofs: list[int], n: int) -> np.ndarray:
+    full = np.zeros(n)
+    full[dofs] = values
+    return full
 
 
 @dataclass(frozen=True)
