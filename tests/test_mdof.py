@@ -179,3 +179,13 @@ def test_newmark_modal_and_state_space_routes_agree():
     rec = newmark_recurrence(M3, C_CLASSICAL, K3, 0.002, 0.5, 1 / 6)
     coupled = run_state_space(rec, force, np.zeros(6))
     assert np.allclose(modal.u, coupled[:, :3], rtol=0, atol=1e-10 * np.max(np.abs(coupled[:, :3])))
+
+
+def test_a_force_array_of_the_wrong_shape_is_refused_not_scrambled():
+    M, K, C = np.eye(2), np.array([[2.0, -1.0], [-1.0, 2.0]]), np.zeros((2, 2))
+    with pytest.raises(ValueError, match=r"force has shape \(2, 50\); expected \(50, 2\)"):
+        linear_response(M, K, C, 0.01, 50, force=np.ones((2, 50)))
+    with pytest.raises(ValueError, match=r"ground has shape \(49,\); expected \(50,\)"):
+        linear_response(M, K, C, 0.01, 50, ground=np.ones(49))
+    one = linear_response(np.eye(1), np.eye(1), np.zeros((1, 1)), 0.01, 50, force=np.ones(50))
+    assert one.u.shape == (50, 1)

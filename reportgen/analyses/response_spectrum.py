@@ -211,8 +211,10 @@ class ResponseSpectrumAnalysis(Analysis):
             detail,
             peaks={name: peak_of(x, periods) for name, x in columns.items() if name != "period"},
             method=(
-                "exact piecewise-linear solution (compiled), peaks of the continuous response "
-                f"(sub-steps of dt/m, m ≤ {m}, at least 50 samples per period)"
+                "exact solution for a ground acceleration linear between samples; peaks of the continuous "
+                f"response (sub-steps of dt/m, m ≤ {m}, at least 50 samples per period); after the record the "
+                "ground is at rest and the oscillator's free vibration is included until it can no longer exceed "
+                "the peaks"
             ),
             notes=list(prepared.notes),
             sources=[prepared.source],

@@ -89,6 +89,16 @@ def _vector(x: FloatArray | float | None, n: int, name: str) -> FloatArray:
     return arr
 
 
+def _shaped(x: FloatArray, shape: tuple[int, ...], name: str, meaning: str) -> FloatArray:
+    """``x`` as an array of ``shape`` (a 1-D array stands for one DoF); ValueError naming both shapes."""
+    arr = np.asarray(x, dtype=float)
+    if arr.ndim == 1 and len(shape) == 2 and shape[1] == 1:
+        arr = arr[:, None]
+    if arr.shape != shape:
+        raise ValueError(f"{name} has shape {arr.shape}; expected {shape} ({meaning})")
+    return arr
+
+
 def check_system(M: FloatArray, K: FloatArray, C: FloatArray) -> None:
     """Raise ``ValueError`` naming what is wrong with the shapes of ``M, K, C``."""
     n = M.shape[0]
@@ -186,10 +196,10 @@ class LinearSystem:
             raise ValueError(f"need dt > 0 and n_steps >= 1, got dt={dt}, n_steps={n_steps}")
         n = self.n
         u0v, v0v = _vector(u0, n, "u0"), _vector(v0, n, "v0")
-        p = None if force is None else np.asarray(force, dtype=float).reshape(n_steps, n)
+        p = None if force is None else _shaped(force, (n_steps, n), "force", "one row per step, one column per DoF")
         if p is not None and not np.any(p):
             p = None
-        ag = None if ground is None else np.asarray(ground, dtype=float).reshape(n_steps)
+        ag = None if ground is None else _shaped(ground, (n_steps,), "ground", "one value per step")
         t = t_start + dt * np.arange(n_steps)
         if method == "central_difference":
             _check_central_difference(float(np.max(self.modes.omega)), dt)
