@@ -23,6 +23,7 @@ from reportgen.limits import DEFAULT, Limits
 from reportgen.output import check_replaceable, json_bytes, library_versions, results_document, summary_rows
 from reportgen.output.outdir import OutputFolder
 from reportgen.output.pdf import print_pdf
+from reportgen.output.results import code_digest
 from reportgen.output.runs import RunFiles, run_files
 from reportgen.output.xlsx import WorkbookWriter
 from reportgen.report.figures import FigurePlan, plan_figures, render_figure
@@ -339,9 +340,8 @@ def build(
     loaded = load_study(study_path, limits)
     out_dir = Path(out) if out is not None else Path("build") / Path(study_path).stem
     check_replaceable(out_dir, [loaded.source.path, *data_files(loaded)])
-    keys = BuildCache(
-        cache or NoCache(), loaded, DataFiles(limits), library_versions(), tuple(loaded.study.output.data)
-    )
+    versions = {**library_versions(), "reportgen code": code_digest()}
+    keys = BuildCache(cache or NoCache(), loaded, DataFiles(limits), versions, tuple(loaded.study.output.data))
     wants_pdf = pdf or "pdf" in loaded.study.output.formats
     report_key = keys.report_key(plan_figures(loaded), template_dirs(templates), wants_pdf)
     pages = keys.cache.get("reports", report_key) if report_key is not None else None

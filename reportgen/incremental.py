@@ -4,7 +4,8 @@ A run's key covers its resolved case (after the sweep), the study's default time
 label and place in the sweep, the checks of its case, the content hash of every data file it
 names, the outputs asked for, and the versions of reportgen, Python and the numerical and drawing
 libraries. A figure's key covers its plan (kind, number, caption, runs), the case, the keys of the
-runs it draws, the units, format and resolution. Anything else changing changes nothing cached.
+runs it draws, the units, format and resolution; every key covers reportgen's own source code too, so a
+changed drawing or solver never serves an old entry. Anything else changing changes nothing cached.
 """
 
 from __future__ import annotations

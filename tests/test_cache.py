@@ -50,7 +50,7 @@ def test_a_changed_value_recomputes_only_its_case(study, tmp_path):
     assert _files(tmp_path / "b") == _files(tmp_path / "c")
 
 
-def test_a_changed_data_file_byte_or_library_version_misses(tmp_path, monkeypatch):
+def test_a_changed_data_file_byte_library_version_or_code_misses(tmp_path, monkeypatch):
     shutil.copy(DATA / "loads3.csv", tmp_path)
     study = tmp_path / "s.yaml"
     study.write_text(
@@ -67,6 +67,8 @@ def test_a_changed_data_file_byte_or_library_version_misses(tmp_path, monkeypatc
     versions = build_module.library_versions()
     monkeypatch.setattr(build_module, "library_versions", lambda: {**versions, "numpy": "0.0-other"})
     assert build(study, tmp_path / "d", cache=Cache(cache)).computed_runs == 1
+    monkeypatch.setattr(build_module, "code_digest", lambda: "other code")  # reportgen itself changed
+    assert build(study, tmp_path / "e", cache=Cache(cache)).computed_runs == 1
 
 
 def test_a_damaged_entry_is_recomputed_not_trusted(study, tmp_path):

@@ -28,7 +28,7 @@ def test_the_pdf_has_numbered_pages_a_running_title_and_the_same_bytes_twice(tmp
     texts = [page.extract_text() for page in reader.pages]
     for number, text in enumerate(texts[1:], start=2):  # the title page carries neither
         assert f"{number} / {pages}" in text and "Golden study" in text
-    assert "Fig 2.3" in "".join(texts)
+    assert "Figure 2.3" in "".join(texts)
 
 
 def test_a_pdf_without_a_browser_names_what_to_install(tmp_path, monkeypatch, capsys):

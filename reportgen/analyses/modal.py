@@ -73,7 +73,9 @@ def frequencies_table(title: str, system: SystemModel, units: Units, with_partic
 
 
 def draw_modes(fig: Figure, system: SystemModel) -> None:
-    """The first six mode shapes side by side (storeys upwards for a shear building)."""
+    """The first six mode shapes side by side (storeys upwards for a shear building, whole-numbered)."""
+    from matplotlib.ticker import MaxNLocator
+
     modes = system.modes
     count = min(system.n, 6)
     axes = fig.subplots(1, count, squeeze=False, sharey=True)[0]
@@ -82,6 +84,7 @@ def draw_modes(fig: Figure, system: SystemModel) -> None:
         if system.kind == "shear_building":
             ax.plot(np.concatenate([[0.0], shape]), np.arange(system.n + 1), "o-")
             ax.axvline(0.0, color="0.5", lw=0.8)
+            ax.yaxis.set_major_locator(MaxNLocator(integer=True))
             ax.set_xlabel("φ")
             if j == 0:
                 ax.set_ylabel("Storey")

@@ -94,6 +94,8 @@ def _draw_overlays(ax, detail, plot: str, dof: int) -> None:
 def _draw_load(fig: Figure, case, results: Results, units: Units) -> None:
     lab = axis_labels(units)
     ax = fig.subplots()
+    if not any(key.startswith(("loading", "time")) for r in results for key in r.params):
+        results = results[:1]  # the runs differ in the system only: one load, drawn once, no legend
     for res in results:
         d = res.detail
         if d.ground is not None:

@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+import hashlib
 import platform
 from dataclasses import asdict
 from importlib import metadata
+from pathlib import Path
 from typing import Any
 
 from reportgen import __version__
@@ -24,6 +26,15 @@ LIBRARIES = (
     "markdown-it-py",
 )
 """The libraries whose versions shape the numbers and pixels of a report."""
+
+
+def code_digest() -> str:
+    """SHA-256 of reportgen's own source files: a cache entry made by other code is never reused."""
+    package = Path(__file__).resolve().parents[1]
+    digest = hashlib.sha256()
+    for path in sorted(package.rglob("*.py")):
+        digest.update(path.relative_to(package).as_posix().encode() + b"\0" + path.read_bytes())
+    return digest.hexdigest()
 
 
 def library_versions() -> dict[str, str]:

@@ -2,10 +2,18 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import re
+from dataclasses import dataclass, field
+
+_NUMERIC = re.compile(r"[−+-]?(\d[\d ,.]*)?(\.\d+)?([eE×][^ ]*)?( ?%)?|∞|yes|no")
 
 MAX_ROWS = 60
 """Rows a result table shows at most; the rest are in the CSV files."""
+
+
+def _looks_numeric(cell: str) -> bool:
+    """A cell that shows a number (``1.234``, ``−5e-3``, ``12.5 %``, ``∞``)."""
+    return bool(cell) and _NUMERIC.fullmatch(cell.strip()) is not None and any(ch.isdigit() or ch == "∞" for ch in cell)
 
 
 @dataclass
@@ -28,8 +36,15 @@ class ReportTable:
     rows: list[list[str]]
     number: str = ""
     anchor: str = ""
+    numeric: list[bool] = field(default_factory=list)
+    """Per column: whether it holds numbers (right-aligned in the report)."""
 
     def __post_init__(self) -> None:
+        if not self.numeric:
+            self.numeric = [
+                bool(column) and all(_looks_numeric(c) for c in column if c not in ("", "—"))
+                for column in ([row[j] for row in self.rows if j < len(row)] for j in range(len(self.header)))
+            ]
         if len(self.rows) > MAX_ROWS:
             hidden = len(self.rows) - MAX_ROWS
             self.rows = self.rows[:MAX_ROWS] + [

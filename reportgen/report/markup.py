@@ -72,7 +72,7 @@ class MarkupError(ValueError):
 
 @dataclass(frozen=True)
 class Target:
-    """Where a cross-reference points: its label (``Fig 2.3``) and anchor (``fig-2-3``)."""
+    """Where a cross-reference points: its label (``Figure 2.3``) and anchor (``fig-2-3``)."""
 
     label: str
     anchor: str
@@ -116,7 +116,7 @@ class MarkdownRenderer:
         return f'{mathml}<span class="eqno">({number})</span>'
 
     def resolve(self, text: str, link: str = "md") -> str:
-        """Replace cross-references by Markdown links ``[Fig 2.3](#fig-2-3)``."""
+        """Replace cross-references by Markdown links ``[Figure 2.3](#fig-2-3)``."""
 
         def sub(match: re.Match[str]) -> str:
             kind, case_id, n = match.group(1), match.group(2), int(match.group(3) or 1)

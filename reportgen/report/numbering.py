@@ -74,7 +74,7 @@ def number_report(loaded: LoadedStudy, plans: list[FigurePlan], theory_dirs: lis
     for plan in plans:
         same_case = out.plans_by_case.setdefault(plan.case_id, [])
         same_case.append(plan)
-        out.targets[("fig", plan.case_id, len(same_case))] = Target(f"Fig {plan.number}", plan.anchor)
+        out.targets[("fig", plan.case_id, len(same_case))] = Target(f"Figure {plan.number}", plan.anchor)
     seen: set[str] = set()
     for ci, chapter in enumerate(loaded.study.chapters, start=1):
         setting = chapter.theory if chapter.theory is not None else loaded.study.theory
