@@ -7,7 +7,7 @@ draws). Entries are written to a temporary file and renamed into place, so concu
 sharing a cache never see a half-written entry; each entry carries the SHA-256 of its payload,
 and one that does not match (truncated, corrupt) is removed and recomputed, never trusted.
 
-Entries are Python pickles: keep the cache folder private, as the install itself (it is created
+Entries are deflated Python pickles: keep the cache folder private, as the install itself (it is created
 readable by its owner only).
 """
 
@@ -18,11 +18,12 @@ import os
 import pickle
 import shutil
 import tempfile
+import zlib
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-_MAGIC = b"reportgen-cache-1\n"
+_MAGIC = b"reportgen-cache-2\n"
 KINDS = ("runs", "figures", "reports")
 """What the cache holds: solved runs, drawn figures, rendered report pages."""
 
@@ -95,7 +96,7 @@ class Cache:
             self.misses += 1
             return None
         try:
-            value = pickle.loads(payload)
+            value = pickle.loads(zlib.decompress(payload))
         except Exception:  # an entry from an incompatible version: recompute it
             path.unlink(missing_ok=True)
             self.misses += 1
@@ -105,7 +106,7 @@ class Cache:
 
     def put(self, kind: str, key: str, value: Any) -> None:
         """Store an entry (write, then rename into place); a folder that cannot be written is left alone."""
-        payload = pickle.dumps(value, protocol=pickle.HIGHEST_PROTOCOL)
+        payload = zlib.compress(pickle.dumps(value, protocol=pickle.HIGHEST_PROTOCOL), 1)
         path = self._path(kind, key)
         try:
             path.parent.mkdir(parents=True, exist_ok=True, mode=0o700)

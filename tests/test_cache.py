@@ -76,7 +76,7 @@ def test_a_damaged_entry_is_recomputed_not_trusted(study, tmp_path):
     build(study, tmp_path / "a", cache=Cache(cache))
     entries = sorted((cache / "runs").rglob("*.pickle"))
     entries[0].write_bytes(entries[0].read_bytes()[:-10])  # truncated
-    entries[1].write_bytes(b"reportgen-cache-1\n" + b"\0" * 40)  # corrupt
+    entries[1].write_bytes(b"reportgen-cache-2\n" + b"\0" * 40)  # corrupt
     again = build(study, tmp_path / "b", cache=Cache(cache))
     assert again.computed_runs == 2
     assert _files(tmp_path / "a") == _files(tmp_path / "b")
