@@ -9,7 +9,8 @@ import numpy as np
 
 from reportgen.analyses import time_history_figures as figs
 from reportgen.analyses.base import Analysis, ModalSummary, Peak, RunResult, peak_of, system_data
-from reportgen.analyses.modal import draw_modes, frequencies_table
+from reportgen.analyses.modal import draw_modes
+from reportgen.analyses.time_history_tables import mdof_tables, sdof_tables
 from reportgen.dynamics import MethodError, Response, frequency_response
 from reportgen.errors import CaseError
 from reportgen.inputs import DataFiles
@@ -22,9 +23,7 @@ from reportgen.model import (
     read_overlays,
     sample_loading,
 )
-from reportgen.present import ReportTable, fmt
 from reportgen.study import Run, Study, TimeGrid, TimeHistoryCase
-from reportgen.study.document import Units
 from reportgen.study.loadings import FreeLoading, GroundLoading, HarmonicLoading, PerDofLoading, RampLoading
 
 DRAWN_POINTS = 1000
@@ -407,8 +406,8 @@ class TimeHistoryAnalysis(Analysis):
 
     def tables(self, case, results, units):
         if results[0].detail.n == 1:
-            return _sdof_tables(case, results, units)
-        return _mdof_tables(case, results, units)
+            return sdof_tables(case, results, units)
+        return mdof_tables(case, results, units)
 
     def theory_topics(self, case):
         return _theory_topics(case)
@@ -444,72 +443,3 @@ def _theory_topics(case: TimeHistoryCase) -> list[str]:
     if case.method in ("newmark", "central_difference"):
         topics.append("time_stepping")
     return topics
-
-
-_SDOF_EXTRA = ("u_st", "ratio", "steady_amplitude", "steady_phase")
-
-
-def _sdof_tables(case: TimeHistoryCase, results: list[RunResult], units: Units) -> list[ReportTable]:
-    L, T = units.length, units.time
-    many = len(results) > 1
-    first: SdofSummary = results[0].detail.sdof
-    props_header = (["Run"] if many else []) + [f"ωn [rad/{T}]", "fn [Hz]", f"Tn [{T}]", "ζ", f"ωD [rad/{T}]"]
-    extra = [k for k in _SDOF_EXTRA if getattr(first, k) is not None]
-    names = {
-        "u_st": f"u_st = F0/k [{L}]",
-        "ratio": "ω/ωn",
-        "steady_amplitude": f"steady amplitude [{L}]",
-        "steady_phase": "phase lag [deg]",
-    }
-    props_header += [names[k] for k in extra]
-    props = []
-    for r in results:
-        s = r.detail.sdof
-        props.append(
-            ([r.label] if many else [])
-            + [fmt(getattr(s, k)) for k in ("wn", "fn", "Tn", "zeta", "wD")]
-            + [fmt(getattr(s, k)) for k in extra]
-        )
-    peak_keys = [k for k in ("u", "v", "a", "a_total") if k in results[0].peaks]
-    units_of = {"u": L, "v": f"{L}/{T}", "a": f"{L}/{T}²", "a_total": f"{L}/{T}²"}
-    peaks_header = (["Run"] if many else []) + [
-        h for k in peak_keys for h in (f"max |{k}| [{units_of[k]}]", f"at t [{T}]")
-    ]
-    if first.Rd_peak is not None:
-        peaks_header.append("max |u| / u_st")
-    peaks_header.append("energy balance error")
-    peaks = []
-    for r in results:
-        row = ([r.label] if many else []) + [x for k in peak_keys for x in (fmt(r.peaks[k].value), fmt(r.peaks[k].at))]
-        if r.detail.sdof.Rd_peak is not None:
-            row.append(fmt(r.detail.sdof.Rd_peak))
-        row.append(f"{r.detail.energy_error:.1e}")
-        peaks.append(row)
-    return [
-        ReportTable(f"{case.title}: oscillator properties", props_header, props),
-        ReportTable(f"{case.title}: peak responses", peaks_header, peaks),
-    ]
-
-
-def _mdof_tables(case: TimeHistoryCase, results: list[RunResult], units: Units) -> list[ReportTable]:
-    first = results[0]
-    system = first.detail.system
-    title = f"{case.title}: natural frequencies and modal damping (damping: {system.damping})"
-    tables = [frequencies_table(title, system, units, False)]
-    many = len(results) > 1
-    keys = ["u", "v", "a"] + (["a_total"] if "a_total1" in first.peaks else [])
-    header = (["Run"] if many else []) + ["DoF"] + [h for k in keys for h in (f"max |{k}|", "at t")]
-    rows = []
-    for r in results:
-        for i in range(system.n):
-            rows.append(
-                ([r.label] if many else [])
-                + [str(i + 1)]
-                + [x for k in keys for x in (fmt(r.peaks[f"{k}{i + 1}"].value), fmt(r.peaks[f"{k}{i + 1}"].at))]
-            )
-    caption = (
-        f"{case.title}: peak responses per DoF (u [{units.length}], v [{units.length}/{units.time}], "
-        f"a [{units.length}/{units.time}²], t [{units.time}])"
-    )
-    tables.append(ReportTable(caption, header, rows))
-    return tables
