@@ -189,8 +189,13 @@ def _plain_numbers(numbered: list[tuple[int, list[Any]]], c: int) -> np.ndarray 
     return column if np.all(np.isfinite(column)) else None
 
 
-def _numbers(cells: _Cells, numbered: list[tuple[int, list[Any]]], indices: list[int]) -> np.ndarray:
-    plain = [_plain_numbers(numbered, c) for c in indices]
+def _numbers(
+    cells: _Cells, numbered: list[tuple[int, list[Any]]], indices: list[int], converted: dict[int, np.ndarray]
+) -> np.ndarray:
+    for c in indices:  # each column of the sheet converted once, whatever the number of selections
+        if c not in converted:
+            converted[c] = _plain_numbers(numbered, c)
+    plain = [converted[c] for c in indices]
     if all(p is not None for p in plain):
         return np.column_stack(plain)  # type: ignore[arg-type]
     data = np.empty((len(numbered), len(indices)))
@@ -217,13 +222,14 @@ def _numbers(cells: _Cells, numbered: list[tuple[int, list[Any]]], indices: list
 
 def _sheet_rows(
     path: Path, data: bytes, digest: str, sheet: str | None, limits: Limits, sheets: dict
-) -> tuple[_Cells, list[tuple[int, list[Any]]]]:
-    """A sheet's cells and its non-empty rows (1-based numbers kept), parsed once per content and sheet."""
+) -> tuple[_Cells, list[tuple[int, list[Any]]], dict[int, np.ndarray]]:
+    """A sheet's cells, its non-empty rows (1-based numbers kept) and the columns converted so far,
+    parsed once per content and sheet."""
     key = (digest, path.name, path.suffix.lower(), sheet)
     if key not in sheets:
         cells = _cells(path, data, sheet, limits)
         numbered = [(i, r) for i, r in enumerate(cells.rows, start=1) if any(v is not None for v in r)]
-        sheets[key] = (cells, numbered)
+        sheets[key] = (cells, numbered, {})
     return sheets[key]
 
 
@@ -240,11 +246,11 @@ def parse_table(
 
     ``sheets`` keeps parsed sheets between calls, so that many column choices cost one parse.
     """
-    cells, numbered = _sheet_rows(path, data, digest, sheet, limits, {} if sheets is None else sheets)
+    cells, numbered, converted = _sheet_rows(path, data, digest, sheet, limits, {} if sheets is None else sheets)
     if not numbered:
         raise DataFileError(f"{cells.source}: the table is empty")
     header, indices, numbered = _columns(cells, numbered, columns)
-    values = _numbers(cells, numbered, indices)
+    values = _numbers(cells, numbered, indices, converted)
     time = values[:, 0]
     steps = np.diff(time)
     if np.any(steps <= 0):
