@@ -5,6 +5,7 @@ import itertools
 import numpy as np
 import pytest
 from conftest import ivp_reference
+from scipy.integrate import solve_ivp
 
 from reportgen.dynamics import (
     Harmonic,
@@ -195,3 +196,21 @@ def test_batched_exponential_gives_the_closed_form_transition_matrix(zeta):
         expected = np.array([[hdot[0] + 2 * osc.alpha * h[0], h[0]], [-(w**2) * h[0], hdot[0]]])
         # entries of order 1 (and omega² h1 up to 4e7): absolute error below 1e-10 of the largest
         assert np.allclose(rec.phi[i], expected, rtol=1e-9, atol=1e-10 * max(1.0, np.max(np.abs(expected))))
+
+
+@pytest.mark.parametrize("zeta", [1e-14, 1e-12, 1e-9, 1e-6, 1e-3])
+def test_harmonic_force_at_resonance_is_continuous_as_damping_vanishes(zeta):
+    # m u'' + c u' + k u = F0 sin(wn t): against DOP853 at rtol 1e-12, to 1e-8 of the peak
+    from reportgen.dynamics import Harmonic, closed_form_response
+
+    m, wn, f0 = 1.0, 2.0 * np.pi, 10.0
+    t = np.linspace(0.0, 10.0, 2001)
+    res = closed_form_response(m, Oscillator.from_zeta(wn, zeta), Harmonic(f0, wn, "sin").pieces(), t)
+    k, c = m * wn**2, 2 * zeta * m * wn
+    ref = solve_ivp(
+        lambda s, y: [y[1], (f0 * np.sin(wn * s) - c * y[1] - k * y[0]) / m],
+        (0, 10), [0.0, 0.0], method="DOP853", rtol=1e-12, atol=1e-14, t_eval=t,
+    )  # fmt: skip
+    peak = np.max(np.abs(ref.y[0]))
+    assert np.max(np.abs(res.u - ref.y[0])) <= 1e-8 * peak
+    assert np.max(np.abs(res.v - ref.y[1])) <= 1e-8 * np.max(np.abs(ref.y[1]))

@@ -67,6 +67,39 @@ def harmonic_steady_state(m: float, osc: Oscillator, piece: Piece, tau: FloatArr
     return big_c * sin + big_d * cos, w * (big_c * cos - big_d * sin)
 
 
+def _underdamped_harmonic(m: float, osc: Oscillator, piece: Piece, tau: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """Response from rest to a sine piece of an under-damped oscillator, accurate to rounding for any zeta.
+
+    ``u = C (sin Wt - W h) + D (cos Wt - h0)`` and ``v = W C (cos Wt - h') + D (omega² h - W sin Wt)``
+    (steady state plus the free vibration that cancels it at ``t = 0``). Near resonance with light
+    damping ``C, D ~ 1/zeta`` while the brackets are ``O(zeta)``: each bracket is formed without
+    cancellation, from ``expm1(-alpha t)`` and sum-to-product forms with ``W - omega_D`` computed as
+    ``(W² - omega_D²)/(W + omega_D)``, so the response is continuous as ``zeta -> 0``.
+    """
+    k = m * osc.omega**2
+    c = 2.0 * m * osc.alpha
+    w, a, om = piece.omega, osc.alpha, osc.omega
+    r = k - m * w * w
+    delta = r * r + (c * w) ** 2
+    big_c = (piece.p * r + piece.q * c * w) / delta
+    big_d = (piece.q * r - piece.p * c * w) / delta
+    wd = np.sqrt((om - a) * (om + a))
+    gap = ((w - om) * (w + om) + a * a) / (w + wd)  # W - omega_D without cancellation
+    e = np.expm1(-a * tau)
+    sd, cd = np.sin(wd * tau), np.cos(wd * tau)
+    half_sum, half_gap = 0.5 * (w + wd) * tau, 0.5 * gap * tau
+    cos_diff = -2.0 * np.sin(half_sum) * np.sin(half_gap)  # cos Wt - cos wd t
+    sin_diff = 2.0 * np.cos(half_sum) * np.sin(half_gap)  # sin Wt - sin wd t
+    ratio = a / wd
+    s_bracket = sin_diff - (gap / wd) * sd - e * (w / wd) * sd  # sin Wt - W h
+    c_bracket = cos_diff - e * cd - (1.0 + e) * ratio * sd  # cos Wt - h0
+    cv_bracket = cos_diff - e * cd + (1.0 + e) * ratio * sd  # cos Wt - h'
+    # omega² h - W sin Wt = W [(omega² / (W wd)) (1 + e) sin wd t - sin W t]
+    scale_gap = ((om - w) * om + w * a * a / (om + wd)) / (w * wd)  # omega²/(W wd) - 1, as omega - wd = a²/(omega + wd)
+    sv_bracket = w * (-sin_diff + scale_gap * sd + e * (om * om / (w * wd)) * sd)
+    return big_c * s_bracket + big_d * c_bracket, w * big_c * cv_bracket + big_d * sv_bracket
+
+
 def piece_response(m: float, osc: Oscillator, piece: Piece, t: ArrayLike) -> tuple[FloatArray, FloatArray]:
     """Response from rest to one piece, zero before ``piece.start``; requires ``omega > 0``."""
     if osc.omega <= 0.0:
@@ -85,6 +118,8 @@ def piece_response(m: float, osc: Oscillator, piece: Piece, t: ArrayLike) -> tup
         one_minus_h0 = 1.0 - h0
         u = piece.p / k * (tau - 2.0 * osc.alpha / osc.omega**2 * one_minus_h0 - h)
         v = piece.p / k * one_minus_h0
+    elif 0.0 < osc.alpha < osc.omega:
+        u, v = _underdamped_harmonic(m, osc, piece, tau)
     else:
         up, vp = harmonic_steady_state(m, osc, piece, tau)
         up0, vp0 = harmonic_steady_state(m, osc, piece, np.zeros(1))
