@@ -7,6 +7,7 @@ import numpy as np
 from reportgen.analyses.base import CheckRow, RunResult
 from reportgen.errors import CaseError
 from reportgen.present import ReportTable, fmt
+from reportgen.present.numbers import times_ten
 from reportgen.study.cases import Check
 
 
@@ -49,10 +50,10 @@ def check_table(case, results: list[RunResult]) -> list[ReportTable]:
         + [
             c.quantity,
             fmt(c.at),
-            f"{c.computed:.6g}",
-            f"{c.expected:.6g}",
-            f"{c.difference:.2e}",
-            f"{c.tolerance:.2e}",
+            times_ten(f"{c.computed:.6g}"),
+            times_ten(f"{c.expected:.6g}"),
+            times_ten(f"{c.difference:.2e}"),
+            times_ten(f"{c.tolerance:.2e}"),
             "pass" if c.passed else "FAIL",
         ]
         for r in results

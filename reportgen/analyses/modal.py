@@ -12,6 +12,7 @@ from reportgen.dynamics import rayleigh_zeta
 from reportgen.inputs import DataFiles
 from reportgen.model import SystemModel, case_system
 from reportgen.present import ReportTable, fmt
+from reportgen.present.numbers import times_ten
 from reportgen.study import ModalCase, Run, Study
 from reportgen.study.document import Units
 
@@ -188,7 +189,7 @@ class ModalAnalysis(Analysis):
         info = [
             ["damping", system.damping],
             ["classical (Φᵀ C Φ diagonal)", fmt(system.classical)],
-            ["‖C M⁻¹K − K M⁻¹C‖ (relative)", f"{system.commutator:.2e}"],
+            ["‖C M⁻¹K − K M⁻¹C‖ (relative)", times_ten(f"{system.commutator:.2e}")],
             [f"total mass [{units.mass}]", fmt(system.modes.total_mass)],
         ]
         if system.rayleigh is not None:

@@ -5,6 +5,7 @@ from __future__ import annotations
 from reportgen.analyses.base import RunResult
 from reportgen.analyses.modal import frequencies_table
 from reportgen.present import ReportTable, fmt
+from reportgen.present.numbers import times_ten
 from reportgen.study import TimeHistoryCase
 from reportgen.study.document import Units
 
@@ -45,7 +46,7 @@ def sdof_tables(case: TimeHistoryCase, results: list[RunResult], units: Units) -
         row = ([r.label] if many else []) + [x for k in peak_keys for x in (fmt(r.peaks[k].value), fmt(r.peaks[k].at))]
         if r.detail.sdof.Rd_peak is not None:
             row.append(fmt(r.detail.sdof.Rd_peak))
-        row.append(f"{r.detail.energy_error:.1e}")
+        row.append(times_ten(f"{r.detail.energy_error:.1e}"))
         peaks.append(row)
     return [
         ReportTable(f"{case.title}: oscillator properties", props_header, props),

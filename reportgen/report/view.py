@@ -16,6 +16,7 @@ import yaml
 
 from reportgen.analyses import ANALYSES, RunResult, check_table
 from reportgen.present import ReportTable, fmt
+from reportgen.present.numbers import latex_number
 from reportgen.report.figures import FigurePlan
 from reportgen.report.markup import MarkdownRenderer
 from reportgen.report.numbering import Numbering, number_report, topic_path
@@ -159,7 +160,7 @@ def listing_yaml(data: Any) -> str:
 
 
 def _matrix_latex(name: str, mat: np.ndarray) -> str:
-    rows = r" \\ ".join(" & ".join(f"{x:.5g}" for x in row) for row in mat)
+    rows = r" \\ ".join(" & ".join(latex_number(x) for x in row) for row in mat)
     return rf"\mathbf{{{name}}} = \begin{{bmatrix}} {rows} \end{{bmatrix}}"
 
 
