@@ -129,7 +129,8 @@ class BuildCache:
         )
 
     def report_key(self, plans: list[FigurePlan], template_dirs: list[Path], printed: bool) -> str | None:
-        """The key of the rendered pages: the study file, every run and figure key, the templates."""
+        """The key of the rendered pages: the study file, every run and figure key, the templates, and
+        whether a page for print is among them."""
         runs = [self.run_key(run) for run in self.loaded.runs]
         cases = {case.id: case for ch in self.loaded.study.chapters for case in ch.cases}
         figures = [self.figure_key(p, cases[p.case_id].model_dump_json()) for p in plans]
@@ -142,6 +143,5 @@ class BuildCache:
             if path.is_file()
         )
         source = self.loaded.source
-        return digest(
-            "report", sorted(self.versions.items()), source.sha256, source.path.name, runs, figures, templates
-        )
+        versions = sorted(self.versions.items())
+        return digest("report", versions, source.sha256, source.path.name, runs, figures, templates, printed)

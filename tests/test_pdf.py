@@ -37,3 +37,12 @@ def test_a_pdf_without_a_browser_names_what_to_install(tmp_path, monkeypatch, ca
     err = capsys.readouterr().err
     assert "needs Chromium or Chrome" in err and "apt-get install chromium" in err
     assert not (tmp_path / "o").exists()
+
+
+@pytest.mark.skipif(BROWSER is None, reason="no Chromium or Chrome on this machine (`make browser` installs one)")
+def test_a_pdf_after_a_cached_build_without_one(tmp_path):
+    cache = ["--cache", str(tmp_path / "cache")]
+    assert main(["build", str(SMALL), "-o", str(tmp_path / "a"), "--quiet", *cache]) == 0
+    assert main(["build", str(SMALL), "-o", str(tmp_path / "b"), "--quiet", "--pdf", *cache]) == 0
+    assert (tmp_path / "b" / "report.pdf").stat().st_size > 10_000
+    assert (tmp_path / "a" / "index.html").read_bytes() == (tmp_path / "b" / "index.html").read_bytes()
