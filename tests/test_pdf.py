@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import hashlib
 import shutil
 from pathlib import Path
 
@@ -20,7 +21,8 @@ def test_the_pdf_has_numbered_pages_a_running_title_and_the_same_bytes_twice(tmp
     for name in ("a", "b"):
         assert main(["build", str(SMALL), "-o", str(tmp_path / name), "--pdf", "--no-cache", "--quiet"]) == 0
     pdf = (tmp_path / "a" / "report.pdf").read_bytes()
-    assert pdf == (tmp_path / "b" / "report.pdf").read_bytes()
+    digests = [hashlib.sha256((tmp_path / n / "report.pdf").read_bytes()).hexdigest() for n in ("a", "b")]
+    assert digests[0] == digests[1]  # compared by digest: a byte diff of a PDF takes pytest minutes
     assert b"file://" not in pdf  # no link into the folder it was printed from
     reader = pypdf.PdfReader(tmp_path / "a" / "report.pdf")
     pages = len(reader.pages)

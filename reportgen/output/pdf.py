@@ -59,6 +59,9 @@ def print_pdf(html: Path, timeout: float = 300) -> bytes:
             "--disable-sync",
             "--no-first-run",
             "--no-pdf-header-footer",
+            "--run-all-compositor-stages-before-draw",
+            "--font-render-hinting=none",
+            "--virtual-time-budget=10000",  # let late font fallback and layout settle before printing
             f"--user-data-dir={Path(tmp) / 'profile'}",
             f"--print-to-pdf={target}",
             html.resolve().as_uri(),
