@@ -119,7 +119,7 @@ def compute_all(
     """
     cached = cached or (lambda run: None)
     skip = {run.id for run in loaded.runs if known(run)} if known else set()
-    problems = prepare_all(loaded, files, skip)[1] if len(loaded.runs) > 1 else []
+    problems = prepare_all(loaded, files, skip)[1]
     if problems:
         raise StudyError(problems)
     pending: deque[tuple[Run, Any]] = deque()

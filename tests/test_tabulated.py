@@ -100,3 +100,12 @@ def test_a_200_run_study_reads_its_table_once_and_builds_alike_on_two_workers(tm
     assert len(one) > 200 and one == two
     figures = json.loads((tmp_path / "one" / "results.json").read_text())["runs"][0]["figures"]
     assert len(figures) == 2  # peaks of every run, and the envelope with the extreme runs: not 200 curves
+
+
+def test_a_bad_cell_of_a_case_table_in_a_product_sweep_is_located_once(tmp_path, capsys):
+    path = _study(tmp_path, "{file: cases.csv}, system.m: [1, 2]")
+    path.write_text(path.read_text().replace("        sweep:", "        sweep_mode: product\n        sweep:"))
+    (tmp_path / "cases.csv").write_text('loading.columns,system.zeta\n"t, P1",0.05\n"t, P2",-1\n')
+    assert main(["validate", str(path)]) == 1
+    err = capsys.readouterr().err
+    assert err.count("cases.csv, line 3, column 2: system.zeta") == 1 and "internal error" not in err

@@ -6,20 +6,12 @@ JSON keys in their given order).
 
 from __future__ import annotations
 
-import io
 import json
 import math
 from collections.abc import Mapping, Sequence
 from typing import Any
 
 import numpy as np
-
-from reportgen.output.xlsx import WorkbookWriter, sheet_xml
-
-
-def csv_bytes(columns: Mapping[str, np.ndarray]) -> bytes:
-    """Header row, then one row per sample; every number as ``repr(float)``."""
-    return csv_from_texts(list(columns), column_texts(columns))
 
 
 def clean(value: Any) -> Any:
@@ -55,15 +47,3 @@ def csv_from_texts(names: list[str], texts: list[list[str]]) -> bytes:
     lines = [",".join(names)]
     lines.extend(",".join(row) for row in zip(*texts, strict=True))
     return ("\n".join(lines) + "\n").encode("utf-8")
-
-
-def xlsx_bytes(summary: Sequence[Sequence[Any]], sheets: Sequence[tuple[str, Mapping[str, np.ndarray]]]) -> bytes:
-    """A workbook: a ``summary`` sheet of rows, then one sheet of columns per run."""
-    raw = io.BytesIO()
-    book = WorkbookWriter(raw, ["summary"])
-    book.add_rows("summary", summary)
-    for name, columns in sheets:
-        finite = all(np.all(np.isfinite(c)) for c in columns.values())
-        book.add_sheet(name, sheet_xml(list(columns), column_texts(columns), finite))
-    book.close(order=["summary", *book.titles[1:]])
-    return raw.getvalue()

@@ -18,7 +18,7 @@ import json
 import os
 import re
 import shutil
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable
 from pathlib import Path
 
 from reportgen.errors import Problem, StudyError
@@ -228,10 +228,3 @@ class OutputFolder:
                 old.rename(self.out)
             raise
         shutil.rmtree(old, ignore_errors=True)
-
-
-def write_atomically(out: Path, files: Mapping[str, bytes], version: str) -> None:
-    """Write ``files`` (relative path -> bytes) and a manifest as the folder ``out``, all or nothing."""
-    with OutputFolder(out, version) as folder:
-        for rel, data in sorted(files.items()):
-            folder.write(rel, data)

@@ -173,7 +173,7 @@ def _case_runs(
             if isinstance(run_case, TimeHistoryCase):
                 study.time_grid(run_case, f"sweep run {k}")
         except ValidationError as exc:
-            row_cells = cells[(k - 1) % len(cells)] if cells and case.sweep_mode == "zip" else {}
+            row_cells = cells[_row_of(case, k)] if cells else {}
             problems.extend(_run_problems(exc, src, prefix, data, params, k, case, row_cells))
             continue
         except ValueError as exc:
@@ -181,7 +181,13 @@ def _case_runs(
             continue
         label = case.labels[k - 1] if case.labels and k <= len(case.labels) else _label(params)
         runs.append(Run(f"{case.id}-{k}", i + 1, j, k, params, label, run_case, case, len(combos)))
-    return runs, problems
+    return runs, list(dict.fromkeys(problems))  # a bad cell of a product is met once per combination
+
+
+def _row_of(case: AnyCase, k: int) -> int:
+    """The case-table row of sweep run ``k`` (1-based): zipped runs take one row each; in a product the
+    table is the first, slowest-varying factor."""
+    return k - 1 if case.sweep_mode == "zip" else (k - 1) // case.run_count
 
 
 def _clashes(runs: list[Run], src: StudySource) -> list[Problem]:
