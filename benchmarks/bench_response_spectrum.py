@@ -80,7 +80,7 @@ def main() -> None:
     dense = response_spectrum(ag, dt, PERIODS, DAMPING, samples_per_period=100_000, max_substeps=400)
     routes = {
         "reportgen": lambda: (lambda s: (s.Sd, s.Sa))(response_spectrum(ag, dt, PERIODS, DAMPING)),
-        "reportgen, sampled peaks": lambda: (lambda s: (s.Sd, s.Sa))(
+        "reportgen, no sub-steps": lambda: (lambda s: (s.Sd, s.Sa))(
             response_spectrum(ag, dt, PERIODS, DAMPING, samples_per_period=1)
         ),
         "numpy recurrence loop": lambda: numpy_recurrence(ag, dt),

@@ -20,7 +20,7 @@ def _build(tmp_path, text, *extra):
     return out, json.loads((out / "results.json").read_text())
 
 
-def test_nonclassical_matrix_damping_goes_through_state_space(tmp_path):
+def test_nonclassical_matrix_damping_goes_through_complex_modes(tmp_path):
     _, doc = _build(
         tmp_path,
         """title: T
@@ -34,7 +34,7 @@ chapters:
         initial: {u0: [0.1, 0]}
 """,
     )
-    assert "state-space" in doc["runs"][0]["method"]
+    assert "complex modes (non-classical damping)" in doc["runs"][0]["method"]
 
 
 def test_chain_dampers_and_rayleigh_coefficients(tmp_path):
@@ -56,7 +56,7 @@ chapters:
 """,
     )
     runs = {r["id"]: r for r in doc["runs"]}
-    assert "state-space" in runs["d"]["method"]  # a dashpot at one end only is not classical
+    assert "non-classical damping" in runs["d"]["method"]  # a dashpot at one end only is not classical
     omega = np.array(runs["r"]["modal"]["omega"])
     # two masses, springs 100 to the wall and between: omega² = 100 (3 -+ sqrt 5)/2
     assert omega**2 == pytest.approx(100 * (3 - np.array([1, -1]) * np.sqrt(5)) / 2, rel=1e-12)

@@ -123,5 +123,6 @@ def test_oscillator_at_half_the_sampling_frequency():
     assert np.allclose(u, us, rtol=0, atol=1e-10 * np.max(np.abs(us)))
     assert np.allclose(v, vs, rtol=0, atol=1e-10 * np.max(np.abs(vs)))
     spec = response_spectrum(ag, 0.01, [0.02], [0.0], samples_per_period=1)
-    assert spec.Sd[0, 0] == pytest.approx(np.max(np.abs(us)), rel=1e-9)
+    # the peaks between samples are read too, so the spectrum is at least the sampled peaks
+    assert spec.Sd[0, 0] >= np.max(np.abs(us)) * (1 - 1e-9)
     assert spec.Sv[0, 0] >= np.max(np.abs(vs)) * (1 - 1e-9)

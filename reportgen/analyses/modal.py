@@ -162,6 +162,7 @@ class ModalAnalysis(Analysis):
             modal=ModalSummary.of(system),
             system_data=system_data(system),
             method="generalised eigenproblem K φ = ω² M φ (scipy.linalg.eigh), mass-normalised shapes",
+            notes=system.notes,
         )
 
     def column_names(self, run, prepared):

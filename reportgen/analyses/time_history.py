@@ -10,6 +10,7 @@ import numpy as np
 from reportgen.analyses import time_history_figures as figs
 from reportgen.analyses.base import Analysis, ModalSummary, Peak, RunResult, peak_of, system_data
 from reportgen.analyses.modal import draw_modes
+from reportgen.analyses.time_history_solve import solve_stepped
 from reportgen.analyses.time_history_tables import mdof_tables, sdof_tables
 from reportgen.dynamics import MethodError, Response, frequency_response
 from reportgen.errors import CaseError
@@ -197,7 +198,7 @@ def _choose_method(case: TimeHistoryCase, system: SystemModel, samples: LoadSamp
         )
     if case.method != "auto":
         return case.method
-    return "closed_form" if closed_form and system.classical and np.all(system.modes.omega > 0) else "exact"
+    return "closed_form" if closed_form and system.linear.has_closed_form else "exact"
 
 
 def _cumulative_trapezoid(y: np.ndarray, t: np.ndarray) -> np.ndarray:
@@ -251,28 +252,6 @@ def column_names(n: int, ground: bool) -> list[str]:
     return names + (["ag"] + [f"a_total{s}" for s in suffixes] if ground else [])
 
 
-def _stepped(system: SystemModel, prepared: TimeHistoryInputs, newmark: tuple[float, float]) -> Response:
-    """The response by a time-stepping method, on the solver's sub-steps, with the load's steps superposed.
-
-    A load that jumps at a sample (a table's start or end) is its continuous part plus steps; a step
-    from sample ``k`` on is a constant load from there, which the recurrence solves exactly from rest.
-    """
-    grid, samples, m = prepared.grid, prepared.samples, prepared.samples.refine
-    dt, count = grid.dt / m, (grid.n - 1) * m + 1
-    force = samples.force if samples.solve_force is None else samples.solve_force
-    options = {"method": prepared.method, "newmark": newmark}
-    res = system.linear.response(dt, count, force=force, ground=samples.ground, u0=prepared.u0, v0=prepared.v0,
-                                 t_start=grid.start, **options)  # fmt: skip
-    u, v, a = res.u.copy(), res.v.copy(), res.a.copy()
-    for k, step in samples.jumps:
-        tail = system.linear.response(dt, count - k, force=np.tile(step, (count - k, 1)), **options)
-        u[k:] += tail.u
-        v[k:] += tail.v
-        a[k:] += tail.a
-    t = grid.start + grid.dt * np.arange(grid.n)
-    return Response(t, u[::m], v[::m], a[::m], res.ground, None, res.route)
-
-
 def _columns(t: np.ndarray, res: Response, samples: LoadSamples) -> dict[str, np.ndarray]:
     ground = samples.ground is not None
     series = [t] + [x[:, i] for x in (res.u, res.v, res.a, samples.force) for i in range(x.shape[1])]
@@ -281,13 +260,15 @@ def _columns(t: np.ndarray, res: Response, samples: LoadSamples) -> dict[str, np
     return dict(zip(column_names(res.u.shape[1], ground), series, strict=True))
 
 
-def _method_text(case: TimeHistoryCase, method: str, res: Response, n: int) -> str:
+def _method_text(case: TimeHistoryCase, method: str, res: Response, n: int, sampling: str = "") -> str:
     gamma, beta = case.newmark_parameters
     return (
         METHOD_TEXT[method]
+        + sampling
         + (f" (γ = {gamma:g}, β = {beta:.6g})" if method == "newmark" else "")
         + ("; modal superposition" if res.route == "modal" and n > 1 else "")
         + ("; state-space (non-classical damping)" if res.route == "state_space" else "")
+        + ("; complex modes (non-classical damping)" if res.route == "complex_modes" else "")
     )
 
 
@@ -324,10 +305,14 @@ class TimeHistoryAnalysis(Analysis):
         system, grid, samples, method = prepared.system, prepared.grid, prepared.samples, prepared.method
         t = grid.start + grid.dt * np.arange(grid.n)
         try:
+            sampling = ""
             if method == "closed_form":
                 res = system.linear.closed_form_response(t, samples.analytic, prepared.u0, prepared.v0)
             else:
-                res = _stepped(system, prepared, case.newmark_parameters)
+                solution = solve_stepped(
+                    system, grid, samples, prepared.u0, prepared.v0, method, case.newmark_parameters
+                )
+                res, sampling = solution.response, solution.describe()
         except MethodError as exc:
             raise CaseError(("method",), str(exc)) from None
         columns = _columns(t, res, samples)
@@ -348,8 +333,8 @@ class TimeHistoryAnalysis(Analysis):
             peaks=peaks,
             modal=ModalSummary.of(system),
             system_data=system_data(system),
-            method=_method_text(case, method, res, n),
-            notes=samples.notes,
+            method=_method_text(case, method, res, n, sampling),
+            notes=[*system.notes, *samples.notes],
             sources=samples.sources,
         )
 

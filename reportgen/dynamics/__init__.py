@@ -13,6 +13,7 @@ from reportgen.dynamics.modal import (
     modal_damping_matrix,
     rayleigh_coefficients,
     rayleigh_zeta,
+    rigid_body_modes,
 )
 from reportgen.dynamics.oscillator import Oscillator, free_response, unit_velocity_response
 from reportgen.dynamics.response import (
@@ -62,6 +63,7 @@ __all__ = [
     "rayleigh_coefficients",
     "rayleigh_zeta",
     "response_spectrum",
+    "rigid_body_modes",
     "shock_spectrum",
     "unit_velocity_response",
 ]

@@ -234,6 +234,30 @@ def run_state_space(rec: Recurrence, w: FloatArray, z0: FloatArray) -> FloatArra
     return (eta @ vec.T).real
 
 
+def run_state_derivative(rec: Recurrence, w: FloatArray, dz0: FloatArray, dt: float) -> FloatArray:
+    """The state derivative ``z'`` at every sample, for a first-order-hold recurrence of ``rec``.
+
+    ``z'`` obeys ``z'' = F z' + G w'`` with ``w'`` constant over each step, so its exact recurrence
+    is ``z'[k+1] = Phi z'[k] + (Gamma0 + Gamma1) (w[k+1] - w[k]) / dt`` (the zero-order hold of the
+    same system). Stepping ``z'`` itself keeps its error relative to ``z'``; forming it from the
+    state, ``F z + G w``, loses the digits that cancel in ``K u`` against the load in stiff systems.
+
+    Parameters
+    ----------
+    rec : Recurrence
+        The first-order-hold recurrence (:func:`foh_discretize`) of ``z' = F z + G w``.
+    w : ndarray (N, r)
+    dz0 : ndarray (s,)
+        ``z'`` at the first sample, ``F z0 + G w[0]``.
+    dt : float [s]
+    """
+    w = np.asarray(w, dtype=float)
+    slopes = np.zeros_like(w)
+    slopes[:-1] = np.diff(w, axis=0) / dt
+    zoh = Recurrence(rec.phi, rec.gamma0 + rec.gamma1, np.zeros_like(rec.gamma1))
+    return run_state_space(zoh, slopes, dz0)
+
+
 def _step_directly(rec: Recurrence, w: FloatArray, z0: FloatArray) -> FloatArray:
     """Direct stepping, for a defective ``phi`` only (no decoupling exists)."""
     n = w.shape[0]

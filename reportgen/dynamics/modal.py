@@ -15,8 +15,24 @@ import numpy as np
 
 from reportgen.dynamics.oscillator import FloatArray
 
-#: an eigenvalue below this fraction of the largest is a rigid-body (zero-frequency) mode
-RIGID_BODY_TOLERANCE = 1e-10
+#: an eigenpair whose ``K phi`` is within this many units ``n eps`` of its rounding is a rigid-body mode
+RIGID_BODY_ROUNDING = 100.0
+
+
+def rigid_body_modes(M: FloatArray, K: FloatArray, lam: FloatArray, vec: FloatArray) -> np.ndarray:
+    """Which eigenpairs ``(lam[j], vec[:, j])`` of ``K phi = lam M phi`` are rigid-body modes.
+
+    A mode is rigid when ``K phi`` cannot be told from zero: ``|lam| ||M phi||`` is within
+    ``100 n eps || |K| |phi| ||``, the rounding of the product ``K phi`` itself (Higham, *Accuracy
+    and Stability of Numerical Algorithms*, sec. 3.5). The bound is set by the entries of ``K``
+    that the mode actually strains, so a very soft elastic mode beside a very stiff one (eigenvalue
+    ratio 1e-11 and below) stays elastic, while a mechanism's eigenvalue, which a solver returns
+    only to about ``eps lambda_max``, is recognised.
+    """
+    n = M.shape[0]
+    residual = np.abs(lam) * np.linalg.norm(M @ vec, axis=0)
+    rounding = RIGID_BODY_ROUNDING * n * np.finfo(float).eps * np.linalg.norm(np.abs(K) @ np.abs(vec), axis=0)
+    return residual <= rounding
 
 
 def _linalg():
@@ -62,6 +78,11 @@ class ModalResult:
             return np.where(self.omega > 0, 2.0 * np.pi / np.where(self.omega > 0, self.omega, 1.0), np.inf)
 
     @property
+    def rigid(self) -> np.ndarray:
+        """0-based indices of the rigid-body (zero-frequency) modes."""
+        return np.flatnonzero(self.omega == 0.0)
+
+    @property
     def cumulative_mass_share(self) -> FloatArray:
         """Cumulative effective mass over total mass [-]."""
         return np.cumsum(self.effective_mass) / self.total_mass
@@ -80,8 +101,7 @@ def modal_analysis(M: FloatArray, K: FloatArray) -> ModalResult:
     M = np.atleast_2d(np.asarray(M, dtype=float))
     K = np.atleast_2d(np.asarray(K, dtype=float))
     lam, vec = _eigenpairs(M, K)
-    scale = max(float(np.max(np.abs(lam))), np.finfo(float).tiny)
-    lam = np.where(np.abs(lam) <= RIGID_BODY_TOLERANCE * scale, 0.0, lam)
+    lam = np.where(rigid_body_modes(M, K, lam, vec), 0.0, lam)
     omega = np.sqrt(np.maximum(lam, 0.0))
     # renormalise to unit modal mass (guards rounding) and fix the sign
     vec = vec / np.sqrt(np.sum(vec * (M @ vec), axis=0))
@@ -156,18 +176,23 @@ def commutator_defect(M: FloatArray, K: FloatArray, C: FloatArray) -> float:
 
 
 def modal_damping(modes: ModalResult, C: FloatArray) -> tuple[FloatArray, float]:
-    """Modal decay rates ``alpha_j = (Phi^T C Phi)_jj / 2`` and the relative off-diagonal size.
+    """Modal decay rates ``alpha_j = (Phi^T C Phi)_jj / 2`` and the coupling the modal equations neglect.
 
-    The off-diagonal measure is ``max |c_ij| / sqrt(c_ii c_jj)`` over ``i != j`` (0 when
-    ``Phi^T C Phi`` is diagonal, i.e. when modal superposition decouples exactly).
+    The coupling is ``max |c_ij| / min(c_ii, c_jj)`` over ``i != j`` of ``c = Phi^T C Phi``: the
+    largest damping force one mode exerts on another, relative to the smaller of their own
+    damping forces at equal velocity. Neglecting it changes a modal response by at most about
+    that fraction of the peak (the worst case is forcing at the resonance of the less damped mode).
+    Off-diagonal terms within the rounding of the projection, ``100 n eps max |c|``, are zero;
+    an off-diagonal term on an undamped mode gives an infinite coupling.
     """
     cm = modes.shapes.T @ C @ modes.shapes
+    n = cm.shape[0]
     diag = np.diag(cm).copy()
-    off = cm - np.diag(diag)
-    norm = np.sqrt(np.outer(np.abs(diag), np.abs(diag)))
-    scale = max(float(np.max(np.abs(cm))), np.finfo(float).tiny)
-    rel = np.abs(off) / np.maximum(norm, 1e-300 + 1e-14 * scale)
-    coupling = float(np.max(rel)) if cm.shape[0] > 1 else 0.0
-    if np.max(np.abs(off)) <= 1e-13 * scale:
-        coupling = 0.0
-    return diag / 2.0, coupling
+    off = np.abs(cm - np.diag(diag))
+    off[off <= 100.0 * n * np.finfo(float).eps * float(np.max(np.abs(cm), initial=0.0))] = 0.0
+    if n == 1 or not np.any(off):
+        return diag / 2.0, 0.0
+    smaller = np.minimum.outer(np.abs(diag), np.abs(diag))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        rel = np.where(off > 0, off / smaller, 0.0)
+    return diag / 2.0, float(np.max(rel))

@@ -21,12 +21,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from reportgen.dynamics.closed_form import closed_form_response
+from reportgen.dynamics.complex_modes import ComplexModes
 from reportgen.dynamics.discrete import (
     Recurrence,
     central_difference_recurrence,
     foh_discretize,
     newmark_recurrence,
     oscillator_state_matrices,
+    run_state_derivative,
     run_state_space,
     run_two_state_many,
 )
@@ -35,7 +37,8 @@ from reportgen.dynamics.modal import ModalResult, modal_analysis, modal_damping
 from reportgen.dynamics.oscillator import FloatArray, Oscillator
 
 METHODS = ("exact", "newmark", "central_difference")
-#: relative off-diagonal size of Phi^T C Phi below which damping counts as classical
+#: coupling (``modal_damping``) up to which damping counts as classical: the modal equations then
+#: neglect damping forces of at most 1e-9 of each mode's own, changing the response by about as much
 CLASSICAL_TOLERANCE = 1e-9
 
 
@@ -158,6 +161,22 @@ class LinearSystem:
         self.modes = modal_analysis(self.M, self.K) if modes is None else modes
         self.alpha, self.coupling = modal_damping(self.modes, self.C)
         self._recurrences: dict[tuple[float, str, tuple[float, float]], Recurrence] = {}
+        self._complex: ComplexModes | None = None
+
+    @property
+    def complex_modes(self) -> ComplexModes:
+        """The complex modes of the state matrix (computed when first needed)."""
+        if self._complex is None:
+            self._complex = ComplexModes.of(self.M, self.K, self.C)
+        return self._complex
+
+    @property
+    def has_closed_form(self) -> bool:
+        """Whether :meth:`closed_form_response` can serve: every mode elastic, and for non-classical
+        damping a well-conditioned complex-mode decomposition."""
+        if np.any(self.modes.omega == 0.0):
+            return False
+        return self.classical or self.complex_modes.usable
 
     def mode_recurrences(self, dt: float, method: str, newmark: tuple[float, float]) -> Recurrence:
         """The one-step recurrence of every mode for this step and method (computed once, then reused)."""
@@ -220,16 +239,25 @@ class LinearSystem:
         u0: FloatArray | None = None,
         v0: FloatArray | None = None,
     ) -> Response:
-        """Closed-form response to analytic loads ``{dof index (0-based): load}`` (classical damping only).
+        """Closed-form response to analytic loads ``{dof index (0-based): load}``.
 
-        Each mode ``j`` carries the pieces of every load scaled by ``phi[dof, j]`` and is solved
-        in closed form (``reportgen.dynamics.closed_form``); ``u = Phi q``.
+        Classical damping: each mode ``j`` carries the pieces of every load scaled by
+        ``phi[dof, j]`` and is solved in closed form (``reportgen.dynamics.closed_form``); ``u = Phi q``.
+        Non-classical damping: the complex modes of the state matrix, each solved in closed form
+        (``reportgen.dynamics.complex_modes``).
         """
+        if not self.has_closed_form:
+            raise MethodError(
+                "the closed form needs every natural frequency > 0 (this system has a rigid-body mode)"
+                if np.any(self.modes.omega == 0.0)
+                else "the closed form needs a diagonalisable state matrix (the complex modes are defective)"
+            )
         if not self.classical:
-            raise MethodError("the closed form needs classical damping (Phi^T C Phi diagonal)")
+            t = np.asarray(t, dtype=float)
+            u0v, v0v = _vector(u0, self.n, "u0"), _vector(v0, self.n, "v0")
+            u, v, a, steady = self.complex_modes.response(t, loads, u0v, v0v)
+            return Response(t, u, v, a, None, steady, "complex_modes")
         modes, alpha, M, C, K = self.modes, self.alpha, self.M, self.C, self.K
-        if np.any(modes.omega == 0.0):
-            raise MethodError("the closed form needs every natural frequency > 0 (this system has a rigid-body mode)")
         t = np.asarray(t, dtype=float)
         n = self.n
         u0v, v0v = _vector(u0, n, "u0"), _vector(v0, n, "v0")
@@ -354,7 +382,10 @@ def _state_space_route(
     if method == "exact":
         f = np.block([[np.zeros((n, n)), np.eye(n)], [-minv @ K, -minv @ C]])
         g = np.vstack([np.zeros((n, n)), minv])
-        z = run_state_space(foh_discretize(f, g, dt), p_eff, np.concatenate([u0, v0]))
+        rec = foh_discretize(f, g, dt)
+        z = run_state_space(rec, p_eff, np.concatenate([u0, v0]))
+        dz0 = np.concatenate([v0, minv @ (p_eff[0] - C @ v0 - K @ u0)])
+        return z[:, :n], z[:, n:], run_state_derivative(rec, p_eff, dz0, dt)[:, n:]
     elif method == "newmark":
         z = run_state_space(newmark_recurrence(M, C, K, dt, *newmark), p_eff, np.concatenate([u0, v0]))
     else:

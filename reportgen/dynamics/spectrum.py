@@ -3,14 +3,14 @@
 Response spectrum kernel: the exact solution for a ground acceleration linear between
 samples (Nigam & Jennings 1969; Chopra, *Dynamics of Structures*, sec. 5.2), its one-step
 coefficients from one batched matrix exponential, run for all oscillators in compiled code
-(``reportgen.dynamics._kernels``) with the peaks taken on the fly. The peaks are those of the continuous
-response: where a period is short against the record's step (fewer than
-``samples_per_period`` samples per period), the same exact solution is evaluated on
-sub-steps of ``dt / m`` of the linearly interpolated record, so the ordinates do not
-carry the several-percent deficit of peaks read at the record's samples only. After the
-record ends the ground returns linearly to rest over one step and the oscillator rings
-down freely; that free vibration is evaluated in closed form over one natural period, so
-that a late peak is not missed.
+(``reportgen.dynamics._kernels``) with the peaks taken on the fly. The peaks are those of the
+continuous response: in every step where a quantity turns, its extremum between the samples is
+read from the cubic Hermite interpolant of its values and derivatives at both ends (error
+``O((omega h)^4 / 384)``), and where a period is short against the record's step (fewer than
+``samples_per_period`` samples per period) the same exact solution is evaluated on sub-steps
+of ``dt / m`` of the linearly interpolated record. After the record ends the ground returns
+linearly to rest over one step and the oscillator rings down freely; that free vibration is
+evaluated in closed form over one natural period, so that a late peak is not missed.
 """
 
 from __future__ import annotations
@@ -64,7 +64,7 @@ def response_spectrum(
     periods: FloatArray,
     damping: FloatArray,
     *,
-    samples_per_period: int = 50,
+    samples_per_period: int = 16,
     max_substeps: int = 256,
 ) -> ResponseSpectrum:
     """Response spectrum of the ground acceleration ``accel`` sampled at ``dt``.
@@ -79,7 +79,8 @@ def response_spectrum(
     damping : ndarray (nz,) [-]
         Damping ratios, all >= 0.
     samples_per_period : int
-        Minimum samples per period at which peaks are read (sub-stepping below it).
+        Minimum samples per period (sub-stepping below it); at 16 the Hermite reading of the peaks
+        between samples is within 1e-4 of the continuous peak.
     max_substeps : int
         Upper bound on sub-steps per record step (also bounded by ``MAX_REFINED`` samples in all).
     """
@@ -131,6 +132,7 @@ def _oscillator_peaks(
         2.0 * alpha,
         omega**2,
         np.ascontiguousarray(f, dtype=float),
+        float(h),
         result,
     )
     sd, sv, sa, end_u, end_v = (result[:, k].copy() for k in range(5))
@@ -179,9 +181,11 @@ def shock_spectrum(shape: str, duration_ratios: FloatArray, zeta: float = 0.0) -
     """Shock spectrum of a ``rectangular``, ``half_sine``, ``triangular`` or ``sawtooth`` pulse.
 
     The closed-form response (``reportgen.dynamics.closed_form``) of a unit oscillator
-    (``T_n = 1 s``, ``k = 1``) is scanned on a fine grid over the pulse and one and a half
-    periods after it (where the largest free-vibration peak lies), and the largest
-    peak is polished with a bounded scalar optimiser on the closed form itself.
+    (``T_n = 1 s``, ``k = 1``) is scanned on a fine grid, with the pulse's breakpoints, over the
+    pulse and one and a half periods after it (where the largest free-vibration peak lies). Every
+    local maximum of ``|u|`` within 0.1 % of the largest sample is polished with a bounded scalar
+    optimiser on the closed form itself, and the largest polished peak is taken (the earliest of
+    equal ones: undamped free vibration repeats its peak every period).
     """
     ratios = np.atleast_1d(np.asarray(duration_ratios, dtype=float))
     omega = 2.0 * np.pi
@@ -198,24 +202,35 @@ def shock_spectrum(shape: str, duration_ratios: FloatArray, zeta: float = 0.0) -
 
         end = td + 1.5
         n = int(min(200_000, max(2_000, 400 * end)))
-        grid = np.linspace(0.0, end, n)
-        values = np.abs(disp(grid))
-        k = int(np.argmax(values))
-        lo, hi = grid[max(k - 1, 0)], grid[min(k + 1, n - 1)]
-        best_t, best = grid[k], values[k]
-        if hi > lo:
-            import scipy.optimize  # imported when first needed
-
-            opt = scipy.optimize.minimize_scalar(
-                lambda s: -abs(float(disp(s)[0])),
-                bounds=(lo, hi),
-                method="bounded",
-                options={"xatol": 1e-12 * max(1.0, end)},
-            )
-            if -opt.fun > best:
-                best_t, best = float(opt.x), -float(opt.fun)
+        grid = np.union1d(np.linspace(0.0, end, n), [pc.start for pc in pieces])
+        best_t, best = _largest_peak(disp, grid, end)
         peak[i], when[i] = best, best_t / td
     return ShockSpectrum(ratios, peak, when)
+
+
+def _largest_peak(disp, grid: FloatArray, end: float) -> tuple[float, float]:
+    """Time and value of the largest ``|disp|``: each candidate local maximum on ``grid`` polished."""
+    import scipy.optimize  # imported when first needed
+
+    values = np.abs(disp(grid))
+    top = float(np.max(values))
+    inner = (values[1:-1] >= values[:-2]) & (values[1:-1] >= values[2:])
+    candidates = [k + 1 for k in np.flatnonzero(inner) if values[k + 1] >= (1.0 - 1e-3) * top]
+    if values[-1] >= (1.0 - 1e-3) * top:
+        candidates.append(grid.size - 1)
+    best_t, best = float(grid[int(np.argmax(values))]), top
+    for k in candidates:
+        lo, hi = grid[max(k - 1, 0)], grid[min(k + 1, grid.size - 1)]
+        opt = scipy.optimize.minimize_scalar(
+            lambda s: -abs(float(disp(s)[0])),
+            bounds=(lo, hi),
+            method="bounded",
+            options={"xatol": 1e-12 * max(1.0, end)},
+        )
+        value, at = -float(opt.fun), float(opt.x)
+        if value > best * (1.0 + 1e-12) or (value >= best * (1.0 - 1e-12) and at < best_t):
+            best_t, best = at, max(value, best)
+    return best_t, best
 
 
 @dataclass(frozen=True)

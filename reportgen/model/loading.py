@@ -17,6 +17,7 @@ from reportgen.errors import CaseError
 from reportgen.inputs import DataFileError, DataFiles, DataSource, Table, parse_expression
 from reportgen.study.document import TimeGrid
 from reportgen.study.loadings import (
+    ExpressionLoading,
     FreeLoading,
     GroundLoading,
     HarmonicLoading,
@@ -104,12 +105,11 @@ class LoadSamples:
     sources : list of DataSource
         Provenance of data files.
     refine : int
-        Sub-steps per grid step the solution takes (so that every table breakpoint is a sample).
-    solve_force : ndarray ((N - 1) * refine + 1, n) or None
-        The load the solver takes, continuous and linear between its samples; None: ``force``.
-    jumps : list of (int, ndarray (n,))
-        Steps of the load at solver samples: ``J`` added from sample ``k`` on (a table's start and end).
-        The load is ``solve_force`` plus these steps; each is solved exactly from its sample on.
+        Sub-steps per grid step that put every breakpoint of the load on a solver sample.
+    model : ForceModel or None
+        The forces as functions of time, sampled on the solver's sub-steps (None: no applied force).
+    max_refine : int
+        Most sub-steps per grid step the limits allow.
     """
 
     force: np.ndarray
@@ -119,8 +119,8 @@ class LoadSamples:
     notes: list[str] = field(default_factory=list)
     sources: list[DataSource] = field(default_factory=list)
     refine: int = 1
-    solve_force: np.ndarray | None = None
-    jumps: list[tuple[int, np.ndarray]] = field(default_factory=list)
+    model: ForceModel | None = None
+    max_refine: int = 1
 
 
 def read_ground_record(loading: GroundLoading, files: DataFiles) -> GroundMotion:
@@ -178,6 +178,29 @@ class _TableLoad:
     hold: bool
     source: DataSource
 
+    def shown(self, t: np.ndarray) -> np.ndarray:
+        """The load at ``t``: zero before the first row, held or zero after the last."""
+        ends = self.values[-1] if self.hold else np.zeros(self.values.shape[1])
+        cols = [np.interp(t, self.times, self.values[:, j], left=0.0, right=ends[j]) for j in range(ends.size)]
+        shown = np.column_stack(cols)
+        shown[t < self.times[0]] = 0.0
+        return shown
+
+    def on_substeps(self, t_solve: np.ndarray) -> tuple[np.ndarray, list[tuple[int, np.ndarray]]]:
+        """The continuous load the solver takes (held beyond both ends) and the steps at its ends."""
+        solve = np.column_stack(
+            [np.interp(t_solve, self.times, self.values[:, j]) for j in range(self.values.shape[1])]
+        )
+        h = t_solve[1] - t_solve[0] if t_solve.size > 1 else 1.0
+        jumps = []
+        first = int(np.searchsorted(t_solve, self.times[0] - 1e-9 * h))
+        if first > 0 and np.any(self.values[0]):
+            jumps += [(0, -self.values[0]), (first, self.values[0])]
+        last = int(np.searchsorted(t_solve, self.times[-1] - 1e-9 * h))
+        if not self.hold and last < t_solve.size - 1 and np.any(self.values[-1]):
+            jumps.append((last, -self.values[-1]))
+        return solve, jumps
+
 
 def _read_table_load(loading: TableLoading, n: int, path: KeyPath, files: DataFiles) -> _TableLoad:
     columns = loading.columns if loading.columns is not None else list(range(1, n + 2))
@@ -192,47 +215,136 @@ def _read_table_load(loading: TableLoading, n: int, path: KeyPath, files: DataFi
     return _TableLoad(table.time + loading.t0, table.values * loading.scale, loading.hold, source)
 
 
-def _refinement(grid: TimeGrid, tables: list[_TableLoad], limit: int) -> int:
-    """The fewest sub-steps per grid step that put every breakpoint inside the grid on a sample (0: none)."""
-    inside = [tab.times[(tab.times > grid.start) & (tab.times < grid.end)] for tab in tables]
-    x = (np.concatenate(inside) - grid.start) / grid.dt if inside else np.zeros(0)
-    for m in range(1, min(MAX_REFINE, limit) + 1):
-        if np.all(np.abs(x * m - np.round(x * m)) <= 1e-7 * np.maximum(1.0, x * m)):
-            return m
-    return 0
-
-
-def _table_samples(tab: _TableLoad, t: np.ndarray, t_solve: np.ndarray) -> tuple[np.ndarray, np.ndarray, list]:
-    """The load at the output samples, the continuous load the solver takes, and the steps at its ends."""
-    ends = tab.values[-1] if tab.hold else np.zeros(tab.values.shape[1])
-    shown = np.column_stack(
-        [np.interp(t, tab.times, tab.values[:, j], left=0.0, right=ends[j]) for j in range(tab.values.shape[1])]
-    )
-    shown[t < tab.times[0]] = 0.0
-    solve = np.column_stack(
-        [np.interp(t_solve, tab.times, tab.values[:, j]) for j in range(tab.values.shape[1])]
-    )  # held before the first and after the last breakpoint: the steps below make the rest
-    jumps = []
-    first = int(np.searchsorted(t_solve, tab.times[0] - 1e-9 * (t_solve[1] - t_solve[0])))
-    if first > 0 and np.any(tab.values[0]):
-        jumps += [(0, -tab.values[0]), (first, tab.values[0])]
-    last = int(np.searchsorted(t_solve, tab.times[-1] - 1e-9 * (t_solve[1] - t_solve[0])))
-    if not tab.hold and last < t_solve.size - 1 and np.any(tab.values[-1]):
-        jumps.append((last, -tab.values[-1]))
-    return shown, solve, jumps
-
-
-def _force(loading, t: np.ndarray, omega_1: float, path: KeyPath) -> tuple[np.ndarray, AnalyticLoad | None]:
-    """A force loading other than a table sampled at ``t``, and its closed form if it has one."""
-    if isinstance(loading, HarmonicLoading | StepLoading | RampLoading | PulseLoading):
-        load = analytic_load(loading, omega_1)
-        return load.sample(t), load
-    expr = parse_expression(loading.expr)
-    values = np.where(t >= loading.t0, expr(t - loading.t0), 0.0)
+def _formula(spec: ExpressionLoading, t: np.ndarray, path: KeyPath) -> np.ndarray:
+    """A formula force at ``t`` (zero before its ``t0``), refused where it is not finite."""
+    expr = parse_expression(spec.expr)
+    values = np.where(t >= spec.t0, expr(t - spec.t0), 0.0)
     if not np.all(np.isfinite(values)):
         k = int(np.argmax(~np.isfinite(values)))
         raise CaseError(path + ("expr",), f"the formula is not finite at t = {t[k]:g} s ({values[k]})")
-    return values, None
+    return values
+
+
+@dataclass(frozen=True)
+class _ForcePart:
+    """One force loading of a run: its DoFs (0-based), spec, key path, and its table if it is one."""
+
+    dofs: tuple[int, ...]
+    spec: object
+    path: KeyPath
+    table: _TableLoad | None = None
+
+    def analytic(self, omega_1: float) -> AnalyticLoad | None:
+        """The closed-form load, for a harmonic, step, ramp or pulse."""
+        if isinstance(self.spec, HarmonicLoading | StepLoading | RampLoading | PulseLoading):
+            return analytic_load(self.spec, omega_1)
+        return None
+
+    def breakpoints(self, omega_1: float) -> np.ndarray:
+        """Times [s] where the load may jump or kink: table rows, piece starts, a formula's start."""
+        if self.table is not None:
+            return self.table.times
+        load = self.analytic(omega_1)
+        if load is not None:
+            return np.array([pc.start for pc in load.pieces()])
+        return np.array([self.spec.t0])  # type: ignore[attr-defined]
+
+    def smooth(self, omega_1: float) -> bool:
+        """Whether the load is curved between breakpoints (a formula or a sine), not linear there."""
+        load = self.analytic(omega_1)
+        if load is None:
+            return self.table is None
+        return any(pc.kind == "sine" for pc in load.pieces())
+
+    def sampled(self, t: np.ndarray, omega_1: float) -> np.ndarray:
+        """The load at ``t`` as it is: right-continuous at its jumps."""
+        if self.table is not None:
+            return self.table.shown(t)
+        load = self.analytic(omega_1)
+        return _formula(self.spec, t, self.path)[:, None] if load is None else load.sample(t)[:, None]  # type: ignore[arg-type]
+
+    def on_substeps(self, t_solve: np.ndarray, omega_1: float) -> tuple[np.ndarray, list[tuple[int, np.ndarray]]]:
+        """The continuous part of the load at the solver's samples, and its jumps ``(sample, size)``.
+
+        A jump at a solver sample is taken out of the samples (which then hold the value just
+        before it) and returned as a step from that sample on, which the solver takes exactly.
+        """
+        if self.table is not None:
+            return self.table.on_substeps(t_solve)
+        values = self.sampled(t_solve, omega_1)
+        h = t_solve[1] - t_solve[0] if t_solve.size > 1 else 1.0
+        load = self.analytic(omega_1)
+        if load is None:
+            starts = [(self.spec.t0, _formula(self.spec, np.array([self.spec.t0]), self.path))]  # type: ignore[attr-defined]
+        else:
+            starts = [(pc.start, np.array([pc.p if pc.kind == "step" else pc.q if pc.kind == "sine" else 0.0]))
+                      for pc in load.pieces()]  # fmt: skip
+        jumps = []
+        for when, size in starts:
+            k = int(np.searchsorted(t_solve, when - 1e-9 * h))
+            if k < t_solve.size and abs(t_solve[k] - when) <= 1e-7 * h and np.any(size) and k > 0:
+                values[k:] -= size
+                jumps.append((k, size))
+        return values, jumps
+
+
+@dataclass(frozen=True)
+class ForceModel:
+    """The applied forces of a run as functions of time, to be sampled on any sub-division of its grid.
+
+    Attributes
+    ----------
+    grid : TimeGrid
+    n : int
+        Degrees of freedom.
+    omega_1 : float [rad/s]
+        First natural frequency (for harmonic loads given as a frequency ratio).
+    parts : tuple of _ForcePart
+    """
+
+    grid: TimeGrid
+    n: int
+    omega_1: float
+    parts: tuple[_ForcePart, ...]
+
+    @property
+    def smooth(self) -> bool:
+        """Whether some load is curved between samples, so that sub-sampling it changes the solution."""
+        return any(part.smooth(self.omega_1) for part in self.parts)
+
+    def times(self, refine: int) -> np.ndarray:
+        """The solver's samples [s] with ``refine`` sub-steps per grid step."""
+        grid = self.grid
+        return grid.start + grid.dt / refine * np.arange((grid.n - 1) * refine + 1)
+
+    def refinement(self, limit: int) -> int:
+        """The fewest sub-steps per grid step putting every breakpoint inside the grid on a sample (0: none)."""
+        grid = self.grid
+        inside = [b[(b > grid.start) & (b < grid.end)] for part in self.parts for b in [part.breakpoints(self.omega_1)]]
+        x = (np.concatenate(inside) - grid.start) / grid.dt if inside else np.zeros(0)
+        for m in range(1, min(MAX_REFINE, limit) + 1):
+            if np.all(np.abs(x * m - np.round(x * m)) <= 1e-7 * np.maximum(1.0, x * m)):
+                return m
+        return 0
+
+    def at_grid(self) -> np.ndarray:
+        """The force (N, n) at the grid's samples, as shown in the report and the data files."""
+        t = self.times(1)
+        force = np.zeros((t.size, self.n))
+        for part in self.parts:
+            force[:, list(part.dofs)] = part.sampled(t, self.omega_1)
+        return force
+
+    def on_substeps(self, refine: int) -> tuple[np.ndarray, list[tuple[int, np.ndarray]]]:
+        """The continuous force ((N - 1) refine + 1, n) on the solver's samples and the jumps ``(sample, (n,))``."""
+        t = self.times(refine)
+        force = np.zeros((t.size, self.n))
+        jumps = []
+        for part in self.parts:
+            values, part_jumps = part.on_substeps(t, self.omega_1)
+            force[:, list(part.dofs)] = values
+            jumps += [(k, _spread(size, list(part.dofs), self.n)) for k, size in part_jumps]
+        return force, jumps
 
 
 def sample_loading(loading, grid: TimeGrid, n: int, omega_1: float, files: DataFiles) -> LoadSamples:
@@ -273,42 +385,31 @@ def _force_specs(loading, n: int) -> list[tuple[list[int], object, KeyPath]]:
 
 
 def _force_samples(loading, grid: TimeGrid, n: int, omega_1: float, files: DataFiles) -> LoadSamples:
-    """Forces at the grid; where a table's breakpoints fall between samples, on sub-steps for the solver."""
-    specs = _force_specs(loading, n)
-    for dofs, spec, path in specs:
+    """Forces at the grid, with the model that samples them on the solver's sub-steps."""
+    parts = []
+    for dofs, spec, path in _force_specs(loading, n):
         if dofs[-1] >= n:
             raise CaseError(path, f"DoF {dofs[-1] + 1} does not exist: the system has {n} DoF")
         if spec.t0 < grid.start:
             raise CaseError(
                 path + ("t0",), f"t0 = {spec.t0:g} s is before the start of the time grid ({grid.start:g} s)"
             )
-    tables = {i: _read_table_load(spec, len(dofs), path, files) for i, (dofs, spec, path) in enumerate(specs)
-              if isinstance(spec, TableLoading)}  # fmt: skip
-    m = _refinement(grid, list(tables.values()), max(1, files.limits.run_values // max(1, grid.n * n)))
-    out = LoadSamples(np.zeros((grid.n, n)), refine=max(m, 1))
-    t = grid.start + grid.dt * np.arange(grid.n)
-    t_solve = grid.start + grid.dt / out.refine * np.arange((grid.n - 1) * out.refine + 1)
-    solve = np.zeros((t_solve.size, n))
-    for i, (dofs, spec, path) in enumerate(specs):
-        if i in tables:
-            shown, continuous, jumps = _table_samples(tables[i], t, t_solve)
-            out.force[:, dofs], solve[:, dofs] = shown, continuous
-            out.jumps += [(k, _spread(j, dofs, n)) for k, j in jumps]
-            out.sources.append(tables[i].source)
-            out.closed_form = False
-            continue
-        out.force[:, dofs[0]], analytic = _force(spec, t, omega_1, path)
-        solve[:, dofs[0]] = _force(spec, t_solve, omega_1, path)[0] if out.refine > 1 else out.force[:, dofs[0]]
-        if analytic is None:
-            out.closed_form = False
-        else:
-            out.analytic[dofs[0]] = analytic
-    out.solve_force = solve if (out.refine > 1 or out.jumps) else None
+        table = _read_table_load(spec, len(dofs), path, files) if isinstance(spec, TableLoading) else None
+        parts.append(_ForcePart(tuple(dofs), spec, path, table))
+    model = ForceModel(grid, n, omega_1, tuple(parts))
+    max_refine = max(1, files.limits.run_values // max(1, grid.n * n))
+    m = model.refinement(max_refine)
+    analytic = {part.dofs[0]: load for part in parts if (load := part.analytic(omega_1)) is not None}
+    closed = len(analytic) == len(parts)
+    out = LoadSamples(model.at_grid(), None, analytic if closed else {}, closed, refine=max(m, 1))
+    out.model, out.max_refine = model, max_refine
+    tables = [part.table for part in parts if part.table is not None]
+    out.sources = [table.source for table in tables]
     if tables and m == 0:
         out.notes.append("The table's breakpoints fall between the samples of the time grid: the load is taken "
                          "at the samples, linear between them; choose dt to include the breakpoints for an exact "
                          "solution.")  # fmt: skip
-    elif m > 1:
+    elif tables and m > 1:
         out.notes.append(f"The table's breakpoints fall between the grid samples: the solution takes {m} sub-steps "
                          "per step, so that the load is exact (linear between breakpoints).")  # fmt: skip
     out.notes.extend(note for source in out.sources for note in source.notes())

@@ -16,6 +16,7 @@ from reportgen.dynamics import (
     modal_analysis,
     modal_damping_matrix,
     rayleigh_coefficients,
+    rigid_body_modes,
 )
 from reportgen.errors import CaseError
 from reportgen.study.systems import ChainSystem, MdofSystem, SdofSystem, ShearBuildingSystem
@@ -42,7 +43,8 @@ class SystemModel:
     commutator : float
         ``||C M^-1 K - K M^-1 C||`` relative (Caughey's test).
     modal_zeta : ndarray (n,)
-        Damping ratio of each mode (diagonal of ``Phi^T C Phi`` over ``2 omega``; NaN for rigid modes).
+        Damping ratio of each mode (diagonal of ``Phi^T C Phi`` over ``2 omega``); for a rigid-body
+        mode 0 when undamped, infinite when damped.
     """
 
     kind: str
@@ -87,6 +89,19 @@ class SystemModel:
         """First non-zero natural frequency [rad/s] (0 when every mode is rigid)."""
         positive = self.modes.omega[self.modes.omega > 0]
         return float(positive[0]) if positive.size else 0.0
+
+    @property
+    def notes(self) -> list[str]:
+        """What the report says about the system: which modes were taken as rigid-body modes, and why."""
+        rigid = self.modes.rigid
+        if rigid.size == 0:
+            return []
+        names = ", ".join(str(j + 1) for j in rigid)
+        if rigid.size == 1:
+            what = f"Mode {names} is a rigid-body mode (ω = 0): K φ vanishes"
+        else:
+            what = f"Modes {names} are rigid-body modes (ω = 0): K φ vanishes"
+        return [f"{what} to the rounding of its products (ω² ‖Mφ‖ ≤ 100 n ε ‖|K| |φ|‖)."]
 
 
 def _square(name: str, rows: list[list[float]], n: int | None = None) -> np.ndarray:
@@ -164,11 +179,12 @@ def system_model(system: StudySystem) -> SystemModel:
             ("M",) if isinstance(system, MdofSystem) else (),
             f"M must be positive definite{where}; every DoF needs mass",
         )
-    k_eigs = np.linalg.eigvalsh(K)
-    if k_eigs[0] < -1e-9 * max(abs(k_eigs[-1]), 1e-300):
+    k_eigs, k_vecs = np.linalg.eigh(K)
+    negative = (k_eigs < 0) & ~rigid_body_modes(np.eye(K.shape[0]), K, k_eigs, k_vecs)
+    if np.any(negative):
         raise CaseError(
             ("K",) if isinstance(system, MdofSystem) else (),
-            f"K must be positive semi-definite; it has a negative eigenvalue {k_eigs[0]:g}",
+            f"K must be positive semi-definite; it has a negative eigenvalue {k_eigs[np.argmax(negative)]:g}",
         )
     modes = modal_analysis(M, K)
     if C_base is not None:
@@ -177,7 +193,8 @@ def system_model(system: StudySystem) -> SystemModel:
         C, description, rayleigh = _damping(system.damping, M, K, modes)  # type: ignore[union-attr]
     linear = LinearSystem(M, K, C, modes)
     with np.errstate(divide="ignore", invalid="ignore"):
-        zeta_modal = np.where(modes.omega > 0, linear.alpha / np.where(modes.omega > 0, modes.omega, 1.0), np.nan)
+        rigid_zeta = np.where(linear.alpha > 0, np.inf, 0.0)  # any damping is beyond critical at omega = 0
+        zeta_modal = np.where(modes.omega > 0, linear.alpha / np.where(modes.omega > 0, modes.omega, 1.0), rigid_zeta)
     return SystemModel(system.type, linear, description, rayleigh, commutator_defect(M, K, C), zeta_modal)
 
 

@@ -65,6 +65,8 @@ def _run_entry(r: RunResult, figures: list[str]) -> dict[str, Any]:
         entry["modal"] = asdict(r.modal)
     entry["figures"] = figures
     entry["method"] = r.method
+    if r.notes:
+        entry["notes"] = list(r.notes)
     if r.sources:
         entry["sources"] = [s.to_json() for s in r.sources]
     if r.checks:
