@@ -34,7 +34,8 @@ chapters:
         title: Examples 5.1 to 5.4 by the exact piecewise-linear solution, central difference and Newmark
         description: |
           The same problem by each step-by-step method at $\Delta t = 0.01$ s. The exact solution is exact
-          for the load taken as linear between samples; its only error is that interpolation.
+          for a load linear between samples; the half-sine is curved, so it is sampled finer than the grid
+          until the estimated error is below $10^{-8}$ of the peak (the method line says how finely).
         system: {type: sdof, m: 0.2533, k: 10, zeta: 0.05}
         loading: {type: pulse, shape: half_sine, amplitude: 10, duration: 0.6}
         sweep:
@@ -148,5 +149,106 @@ chapters:
              source: "the same shapes, mass-normalised, largest component positive"}
           - {quantity: effective_mass, at: [1, 2], expected: [2.6666666666666665, 0.3333333333333333],
              tolerance: 1.0e-12, relative: true, source: "Gamma_j² with Gamma_j = phi_j^T M 1"}
+  - title: The general solver against independent references
+    intro: |
+      The solution for loads linear between samples is exact only if the solver takes the load as it
+      is. These cases put it where that is hardest: a table whose breakpoints fall between the grid's
+      samples, a table that ends on a sample, curved loads on a system whose damping is not classical,
+      and the spectrum of a broadband record. Each is compared with a solution that shares no code with
+      reportgen: scipy's DOP853 integrator at a relative tolerance of $10^{-12}$, integrated between the
+      load's breakpoints, and `scipy.signal.lsim` on at least 4,000 samples per period
+      (`configs/data/make_exactness_references.py` makes the inputs and the references). The pass mark
+      is $10^{-8}$ of the peak for histories and 0.1 % for spectral ordinates.
+    cases:
+      - id: offgrid-spike
+        title: A 1000 kip spike between two grid samples
+        description: |
+          The table rises from 0 at 0.105 s to 1000 kips at 0.11 s and falls back to 0 at 0.115 s; the
+          grid's step is 0.01 s, so two of the three breakpoints lie between its samples. The solution
+          takes sub-steps that put every breakpoint on a sample.
+        system: {type: sdof, m: 1, k: 400, zeta: 0.02}
+        loading: {type: table, file: data/offgrid_spike.csv}
+        method: exact
+        plots: [displacement]
+        overlays: [{file: data/reference_offgrid_spike.csv, columns: [t, u], label: DOP853}]
+        checks:
+          - quantity: u
+            at: [0.2, 0.4, 0.6, 0.8, 1.0]
+            expected: [0.234726144147, -0.103598809757, -0.074883865438, 0.178732983924, -0.152078988071]
+            tolerance: 2.4e-09
+            source: "scipy DOP853, rtol 1e-12, between the table's breakpoints"
+      - id: table-end
+        title: A table that ends on a grid sample
+        description: |
+          A ramp to 10 kips over 0.5 s, the table's last row. After it the load is zero: it drops at
+          0.5 s, which the solution takes as a step, whatever the grid's step.
+        system: {type: sdof, m: 1, k: 400, zeta: 0.02}
+        loading: {type: table, file: data/table_end.csv}
+        method: exact
+        plots: [load, displacement]
+        overlays: [{file: data/reference_table_end.csv, columns: [t, u], label: DOP853}]
+        checks:
+          - quantity: u
+            at: [0.2, 0.4, 0.6, 0.8, 1.0]
+            expected: [0.0115838922662, 0.0177808193353, -0.00620203387852, 0.0208982790427, -0.0199579174656]
+            tolerance: 2.6e-10
+            source: "scipy DOP853, rtol 1e-12, between the table's breakpoints"
+      - id: smooth-loads
+        title: A formula and a harmonic force, non-classical damping
+        description: |
+          The force $3\cos 2t$ on the second mass of a two-mass system with a damping matrix that is not
+          classical, given once as a formula and once as a harmonic load. The formula is sampled finer
+          until the estimated error is below $10^{-8}$ of the peak; the harmonic load is solved in closed
+          form by the complex modes of the state matrix.
+        system: {type: mdof, M: [2, 1], K: [[600, -200], [-200, 200]], damping: {type: matrix, C: [[3.0, -0.2], [-0.2, 0.1]]}}
+        loading: {loads: {2: {type: expression, expr: "3*cos(2*t)"}}}
+        sweep:
+          loading: [{loads: {2: {type: expression, expr: "3*cos(2*t)"}}},
+                    {loads: {2: {type: harmonic, amplitude: 3, omega: 2, function: cos}}}]
+        labels: [formula, harmonic]
+        plots: [displacement]
+        overlays: [{file: data/reference_smooth.csv, columns: [t, u1, u2], label: DOP853}]
+        checks:
+          - quantity: u1
+            at: [0.2, 0.4, 0.6, 0.8, 1.0]
+            expected: [0.00954316612421, 0.011920898216, -0.00430535717182, -0.000707966519079, 0.00468312486749]
+            tolerance: 1.8e-10
+            source: "scipy DOP853, rtol 1e-12"
+          - quantity: u2
+            at: [0.2, 0.4, 0.6, 0.8, 1.0]
+            expected: [0.0316898293129, 0.0287332249345, -0.0103870396715, 0.00370415761582, 0.00359846152445]
+            tolerance: 3.7e-10
+            source: "scipy DOP853, rtol 1e-12"
+      - id: white-noise-spectrum
+        title: The spectrum of white noise, peaks between samples
+        description: |
+          2,000 samples of white noise at 0.005 s, in m/s² (so the ordinates are in m, m/s and m/s²).
+          Under a broadband record the velocity and the total acceleration peak between samples; the
+          spectrum reads those peaks.
+        analysis: response_spectrum
+        loading: {type: ground, file: data/white_noise.csv, units: m/s2}
+        periods: [0.05, 0.1, 0.15, 0.2, 0.3, 0.5, 0.7, 1.0, 1.5, 2.0]
+        zeta: [0.05]
+        report_periods: [0.1, 0.2, 0.5, 1.0]
+        plots: [spectrum]
+        checks:
+          - quantity: Sd_0.05
+            at: [0.1, 0.2, 0.5, 1.0]
+            expected: [0.00108832044, 0.00279285441, 0.00785685966, 0.0247085142]
+            tolerance: 1.0e-3
+            relative: true
+            source: "scipy.signal.lsim, >= 4000 samples per period"
+          - quantity: Sv_0.05
+            at: [0.1, 0.2, 0.5, 1.0]
+            expected: [0.0677652795, 0.0946018455, 0.100935711, 0.145295021]
+            tolerance: 1.0e-3
+            relative: true
+            source: "scipy.signal.lsim, >= 4000 samples per period"
+          - quantity: Sa_0.05
+            at: [0.1, 0.2, 0.5, 1.0]
+            expected: [4.31609374, 2.77115371, 1.25104939, 0.986394269]
+            tolerance: 1.0e-3
+            relative: true
+            source: "scipy.signal.lsim, >= 4000 samples per period"
 references:
   - "Chopra, A. K. Dynamics of Structures: Theory and Applications to Earthquake Engineering, 5th ed. Pearson, 2017."

@@ -212,7 +212,8 @@ class ResponseSpectrumAnalysis(Analysis):
             peaks={name: peak_of(x, periods) for name, x in columns.items() if name != "period"},
             method=(
                 "exact solution for a ground acceleration linear between samples; peaks of the continuous "
-                f"response (sub-steps of dt/m, m ≤ {m}, at least 50 samples per period); after the record the "
+                f"response, read between samples from its values and rates (cubic Hermite, within 1e-4) on "
+                f"sub-steps of dt/m (m ≤ {m}, at least 16 samples per period); after the record the "
                 "ground is at rest and the oscillator's free vibration is included until it can no longer exceed "
                 "the peaks"
             ),

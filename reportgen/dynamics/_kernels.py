@@ -37,7 +37,7 @@ def hermite_peak(y0: float, y1: float, d0: float, d1: float, h: float) -> float:
     ``p`` matches ``y`` and ``y' = d`` at both ends of a step of length ``h``; it is called where
     ``d`` changes sign, so ``p'`` has a root inside. Between samples the response to a load linear
     there is smooth, and the cubic's peak is that of the response to ``O((omega h)^4 / 384)``
-    (the Hermite remainder), well below the 0.1 % a spectrum is read to at >= 50 samples per period.
+    (the Hermite remainder), below 1e-4 at >= 16 samples per period.
     """
     big_d0 = h * d0
     big_d1 = h * d1
