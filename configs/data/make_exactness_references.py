@@ -66,7 +66,7 @@ def write_csv(name, header, columns):
 
 
 def check(quantity, t, values, source, run=None):
-    idx = [int(round(x / (t[1] - t[0]))) for x in CHECK_TIMES]
+    idx = [int(np.rint(x / (t[1] - t[0]))) for x in CHECK_TIMES]
     peak = float(np.max(np.abs(values)))
     lines = [
         f"          - quantity: {quantity}",
