@@ -29,7 +29,14 @@ from reportgen.output.xlsx import WorkbookWriter
 from reportgen.report.figures import FigurePlan, plan_figures, render_figure
 from reportgen.report.markup import MarkupError
 from reportgen.report.numbering import markup_problems, number_report
-from reportgen.report.templates import render_html, render_markdown, template_dirs, theory_dir
+from reportgen.report.templates import (
+    MATH_FONT,
+    math_font_files,
+    render_html,
+    render_markdown,
+    template_dirs,
+    theory_dir,
+)
 from reportgen.report.view import build_view
 from reportgen.runner import Failure, SerialExecutor, compute_all, group_by_case, prepare_all, solve_run
 from reportgen.study import LoadedStudy, Run, load_study
@@ -190,14 +197,18 @@ def _figure_files(loaded: LoadedStudy, images: dict[str, bytes]) -> dict[str, by
     return dict(images) if linked else {}
 
 
+EMBEDDED_TYPES = {".png": "image/png", ".svg": "image/svg+xml", ".woff2": "font/woff2", ".txt": "text/plain"}
+"""Media types of the files a self-contained index.html embeds."""
+
+
 def _pages(loaded: LoadedStudy, pages: dict[str, bytes], images: dict[str, bytes]) -> dict[str, bytes]:
     """The report pages with the figures embedded in index.html when the study asks for one file."""
     output = loaded.study.output
     if not output.self_contained or "index.html" not in pages:
         return pages
-    mime = "image/svg+xml" if output.figures == "svg" else "image/png"
     html = pages["index.html"]
     for name, data in images.items():
+        mime = EMBEDDED_TYPES[Path(name).suffix]
         html = html.replace(f"@embed:{name}".encode(), f"data:{mime};base64,".encode() + base64.b64encode(data))
     return {**pages, "index.html": html}
 
@@ -216,6 +227,8 @@ def _report_files(
     files: dict[str, bytes] = {}
     try:
         view = build_view(loaded, grouped, plans, _figure_src(loaded, plans), theory)
+        font = MATH_FONT if not output.self_contained else f"@embed:{MATH_FONT}"
+        view = dataclasses.replace(view, math_font_src=font if math_font_files(dirs) else "")
         files["index.html"] = render_html(view, dirs).encode("utf-8")
         if pdf:
             printed = dataclasses.replace(view, links_to_files=False)
@@ -357,13 +370,16 @@ def build(
             pages = _report_files(loaded, grouped, plans, templates, wants_pdf)
             if report_key is not None:
                 keys.cache.put("reports", report_key, pages)
+        assets = {**images, **math_font_files(template_dirs(templates))}
         written = {
-            k: v for k, v in _pages(loaded, pages, images).items() if k == "report.md" or (html and k == "index.html")
+            k: v for k, v in _pages(loaded, pages, assets).items() if k == "report.md" or (html and k == "index.html")
         }
-        for rel, content in {**written, **_figure_files(loaded, images)}.items():
+        fonts = {k: v for k, v in assets.items() if k.startswith("fonts/")}
+        beside = {**_figure_files(loaded, images), **(fonts if html and not loaded.study.output.self_contained else {})}
+        for rel, content in {**written, **beside}.items():
             folder.write(rel, content)
         if wants_pdf:
-            folder.write("report.pdf", _pdf(loaded, pages, images))
+            folder.write("report.pdf", _pdf(loaded, pages, assets))
         _finish_data(loaded, results, plans, book, folder)
     failed = _failed_checks(results)
     return BuildOutput(out_dir, len(results), len(plans), failed, keys.computed_runs, keys.drawn_figures)

@@ -1,7 +1,9 @@
 """The report in a real browser: headless Chromium loads index.html offline with figures and equations.
 
 Chromium comes from Debian's packages (`make test` installs it when missing); without it the test is
-skipped with that reason. A screenshot is kept in test-artifacts/ for a person to look at.
+skipped with that reason. Screenshots are kept in test-artifacts/ for a person to look at: the first page, and an equation,
+a table and a figure each on a page of its own; the geometry of the equations is asserted (the
+shipped math font loaded, matrix brackets as tall as their matrix, radicals over their radicand).
 """
 
 import json
@@ -44,6 +46,16 @@ f.onload = () => {
     math_drawn: maths.filter(m => m.getBoundingClientRect().width > 0).length,
     scripts: d.scripts.length,
     title: d.title,
+    math_font: Array.from(d.fonts).filter(x => x.family.includes('STIX Two Math')).map(x => x.status),
+    // a matrix bracket stretched to its table, and a radical taller than its radicand
+    brackets: Array.from(d.querySelectorAll('mo + mtable')).map(t => {
+      const mo = t.previousElementSibling;
+      return [mo.textContent, mo.getBoundingClientRect().height / t.getBoundingClientRect().height];
+    }),
+    radicals: Array.from(d.querySelectorAll('msqrt')).map(r => {
+      const inner = r.firstElementChild.getBoundingClientRect().height;
+      return r.getBoundingClientRect().height / inner;
+    }),
   }));
 };
 </script></body></html>"""
@@ -78,7 +90,36 @@ def test_report_loads_offline_in_chromium(tmp_path):
     assert result["images"] == 6 and result["broken"] == []
     assert result["math"] >= 3 and result["math_drawn"] == result["math"]
     assert result["scripts"] == 0
+    # the shipped math font is used: brackets reach across their matrix, radicals over their radicand
+    assert result["math_font"] and set(result["math_font"]) == {"loaded"}
+    brackets = [ratio for text, ratio in result["brackets"] if text == "["]
+    assert brackets and min(brackets) > 0.9, result["brackets"]
+    assert result["radicals"] and min(result["radicals"]) > 1.05, result["radicals"]
+    _screenshots(out, profile)
+
+
+PLACES = {"equation": "theory-sdof-free", "table": "tab-1-1", "figure": "fig-1-1"}
+"""Three fixed places of the golden report, shot for a person to look at."""
+
+
+def _screenshots(out: Path, profile: Path) -> None:
+    """Each place on a page of its own: the report's styles and the markup from the element with that id on."""
     ARTIFACTS.mkdir(exist_ok=True)
+    html = (out / "index.html").read_text()
+    style = re.search(r"<style>.*?</style>", html, re.S).group(0)
+    for name, anchor in PLACES.items():
+        start = html.rindex("<", 0, html.index(f'id="{anchor}"'))
+        page = out / f"place-{name}.html"
+        page.write_text(
+            f'<!DOCTYPE html><html><head><meta charset="utf-8">{style}</head><body>{html[start : start + 6000]}'
+        )
+        shot = ARTIFACTS / f"browser-{name}.png"
+        subprocess.run(
+            [BROWSER, *FLAGS, f"--user-data-dir={profile}", "--window-size=900,600", f"--screenshot={shot}", page.as_uri()],
+            capture_output=True,
+            timeout=120,
+        )  # fmt: skip
+        assert shot.is_file() and shot.stat().st_size > 10_000, name
     shot = ARTIFACTS / "report-small.png"
     subprocess.run(
         [

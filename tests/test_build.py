@@ -133,6 +133,15 @@ def test_self_contained_html_embeds_figures(tmp_path):
     html = (out / "index.html").read_text()
     assert 'src="data:image/png;base64,' in html and 'src="figures/' not in html
     assert not (out / "figures").exists() and not (out / "report.md").exists()
+    assert 'url("data:font/woff2;base64,' in html and not (out / "fonts").exists()  # the math font too
+
+
+def test_the_math_font_and_its_licence_sit_beside_the_html(small_build):
+    html = (small_build / "index.html").read_text()
+    assert 'url("fonts/STIXTwoMath-Regular.woff2")' in html
+    font = (small_build / "fonts" / "STIXTwoMath-Regular.woff2").read_bytes()
+    assert font.startswith(b"wOF2")  # WOFF2; its OpenType MATH table is what stretches radicals and brackets
+    assert "SIL Open Font License" in (small_build / "fonts" / "OFL.txt").read_text()
 
 
 def test_svg_figures_are_deterministic(tmp_path):

@@ -105,8 +105,10 @@ def test_leftovers_of_a_killed_build_are_cleaned_and_a_cut_swap_repaired(study, 
 def test_an_output_of_the_release_before_manifests_is_replaced(study, tmp_path, capsys):
     out = tmp_path / "out"
     assert main(["build", str(study), "-o", str(out), "--quiet"]) == 0
-    (out / MANIFEST).unlink()
+    (out / MANIFEST).unlink()  # what 0.1 wrote: no manifest, and no fonts folder
+    shutil.rmtree(out / "fonts")
     assert main(["build", str(study), "-o", str(out), "--quiet"]) == 0
     (out / MANIFEST).unlink()
+    shutil.rmtree(out / "fonts")
     (out / "todo.txt").write_text("mine")
     _refused(capsys, [str(study), "-o", str(out)], "is not a reportgen output")

@@ -54,19 +54,19 @@ def frequencies_table(title: str, system: SystemModel, units: Units, with_partic
     header = ["Mode", f"ω [rad/{units.time}]", "f [Hz]", f"T [{units.time}]", "ζ"]
     if with_participation:
         header += ["Γ", f"M_eff [{units.mass}]", "cumulative M_eff / M"]
-    rows = []
+    rows: list[list[str | float]] = []
     for j in range(system.n):
         row = [
             str(j + 1),
-            fmt(modes.omega[j]),
-            fmt(modes.frequency_hz[j]),
-            "rigid body" if modes.omega[j] == 0 else fmt(modes.period[j]),
-            fmt(system.modal_zeta[j]),
+            float(modes.omega[j]),
+            float(modes.frequency_hz[j]),
+            "rigid body" if modes.omega[j] == 0 else float(modes.period[j]),
+            float(system.modal_zeta[j]),
         ]
         if with_participation:
             row += [
-                fmt(modes.participation[j]),
-                fmt(modes.effective_mass[j]),
+                float(modes.participation[j]),
+                float(modes.effective_mass[j]),
                 f"{100 * modes.cumulative_mass_share[j]:.1f} %",
             ]
         rows.append(row)

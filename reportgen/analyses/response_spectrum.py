@@ -12,7 +12,7 @@ from reportgen.analyses.frequency_response import zeta_label
 from reportgen.dynamics import ResponseSpectrum, response_spectrum
 from reportgen.inputs import DataFiles
 from reportgen.model import GroundMotion, read_ground_record
-from reportgen.present import ReportTable, axis_labels, finish_axes, fmt
+from reportgen.present import ReportTable, axis_labels, finish_axes, fmt, label_guides
 from reportgen.study import ResponseSpectrumCase, Run, Study
 from reportgen.study.document import Units
 
@@ -116,24 +116,18 @@ def _draw_tripartite(fig: Figure, case, results: list[RunResult[ResponseSpectrum
     ax.set_ylim(lo, hi)
     t = np.geomspace(spec0.periods[0], spec0.periods[-1], 50)
     # guide lines: constant Sd (PSv = 2 pi Sd / T) and constant PSa (PSv = PSa T / (2 pi))
+    guides = []
     for d in 10.0 ** np.arange(-5, 3):
         ax.loglog(t, 2 * np.pi * d / t, color="0.75", lw=0.6, zorder=0)
-        _guide_label(ax, t, 2 * np.pi * d / t, f"Sd={d:g}")
+        guides.append((t, 2 * np.pi * d / t, f"Sd = {d:g}"))
     for acc in 10.0 ** np.arange(-3, 4):
         ax.loglog(t, acc * t / (2 * np.pi), color="0.75", lw=0.6, ls="--", zorder=0)
-        _guide_label(ax, t, acc * t / (2 * np.pi), f"PSa={acc:g}")
+        guides.append((t, acc * t / (2 * np.pi), f"PSa = {acc:g}"))
     ax.set_xlabel(f"Period T [{units.time}]")
     ax.set_ylabel(f"Pseudo-velocity PSv [{units.length}/{units.time}]")
     ax.set_title(f"Guides: Sd [{units.length}] solid, PSa [{units.length}/{units.time}²] dashed", loc="left")
-    ax.legend(loc="lower right")
-
-
-def _guide_label(ax, t: np.ndarray, y: np.ndarray, text: str) -> None:
-    lo, hi = ax.get_ylim()
-    inside = np.flatnonzero((y > lo) & (y < hi))
-    if inside.size:
-        k = inside[inside.size // 2]
-        ax.text(t[k], y[k], text, fontsize=6, color="0.45", ha="center", va="center", clip_on=True)
+    ax.legend(loc="best")
+    label_guides(ax, guides)
 
 
 def _draw_record(fig: Figure, case, results: list[RunResult[ResponseSpectrumDetail]], units: Units) -> None:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from reportgen.analyses.base import RunResult
 from reportgen.analyses.modal import frequencies_table
-from reportgen.present import ReportTable, fmt
+from reportgen.present import ReportTable
 from reportgen.present.numbers import times_ten
 from reportgen.study import TimeHistoryCase
 from reportgen.study.document import Units
@@ -30,8 +30,8 @@ def sdof_tables(case: TimeHistoryCase, results: list[RunResult], units: Units) -
         s = r.detail.sdof
         props.append(
             ([r.label] if many else [])
-            + [fmt(getattr(s, k)) for k in ("wn", "fn", "Tn", "zeta", "wD")]
-            + [fmt(getattr(s, k)) for k in extra]
+            + [getattr(s, k) for k in ("wn", "fn", "Tn", "zeta", "wD")]
+            + [getattr(s, k) for k in extra]
         )
     peak_keys = [k for k in ("u", "v", "a", "a_total") if k in results[0].peaks]
     units_of = {"u": L, "v": f"{L}/{T}", "a": f"{L}/{T}²", "a_total": f"{L}/{T}²"}
@@ -43,9 +43,11 @@ def sdof_tables(case: TimeHistoryCase, results: list[RunResult], units: Units) -
     peaks_header.append("energy balance error")
     peaks = []
     for r in results:
-        row = ([r.label] if many else []) + [x for k in peak_keys for x in (fmt(r.peaks[k].value), fmt(r.peaks[k].at))]
+        row = ([r.label] if many else []) + [
+            x for k in peak_keys for x in (float(r.peaks[k].value), float(r.peaks[k].at))
+        ]
         if r.detail.sdof.Rd_peak is not None:
-            row.append(fmt(r.detail.sdof.Rd_peak))
+            row.append(float(r.detail.sdof.Rd_peak))
         row.append(times_ten(f"{r.detail.energy_error:.1e}"))
         peaks.append(row)
     return [
@@ -68,7 +70,7 @@ def mdof_tables(case: TimeHistoryCase, results: list[RunResult], units: Units) -
             rows.append(
                 ([r.label] if many else [])
                 + [str(i + 1)]
-                + [x for k in keys for x in (fmt(r.peaks[f"{k}{i + 1}"].value), fmt(r.peaks[f"{k}{i + 1}"].at))]
+                + [x for k in keys for x in (float(r.peaks[f"{k}{i + 1}"].value), float(r.peaks[f"{k}{i + 1}"].at))]
             )
     caption = (
         f"{case.title}: peak responses per DoF (u [{units.length}], v [{units.length}/{units.time}], "

@@ -6,7 +6,7 @@ share one look.
 """
 
 from reportgen.present.numbers import fmt
-from reportgen.present.style import axis_labels, dof_panels, figure_bytes, finish_axes
+from reportgen.present.style import axis_labels, dof_panels, figure_bytes, finish_axes, label_guides
 from reportgen.present.table import ReportTable
 
-__all__ = ["ReportTable", "axis_labels", "dof_panels", "figure_bytes", "finish_axes", "fmt"]
+__all__ = ["ReportTable", "axis_labels", "dof_panels", "figure_bytes", "finish_axes", "fmt", "label_guides"]

@@ -1,7 +1,10 @@
 """How numbers are printed in the report's text and tables.
 
-Five significant figures; powers of ten written ``×10ⁿ`` (never ``e+05``); a minus sign as ``−``;
-infinity as ``∞``; no value (None, NaN) as ``—``; booleans as yes/no.
+One policy for every quantity: five significant figures; powers of ten written ``×10ⁿ`` (never
+``e+05``) outside 1e-4 .. 1e5; a minus sign as ``−``; infinity as ``∞``; no value (None, NaN) as
+``—``; booleans as yes/no. In a table column, a value below ``ROUNDOFF`` times the column's largest
+magnitude is round-off of a zero (a participation factor of an antisymmetric mode, a response at
+rest) and is printed as 0.
 """
 
 from __future__ import annotations
@@ -28,6 +31,21 @@ def latex_number(x: float, digits: int = 5) -> str:
     """A number for LaTeX: ``1.2346 \\times 10^{5}`` rather than ``1.2346e+05``."""
     mantissa, e, exponent = f"{x:.{digits}g}".partition("e")
     return f"{mantissa} \\times 10^{{{int(exponent)}}}" if e else mantissa
+
+
+ROUNDOFF = 1e-12
+"""Relative size, against its column's largest value, below which a table value is printed as 0."""
+
+
+def fmt_column(values: list[Any]) -> list[str]:
+    """The cells of one table column: :func:`fmt` of each, with round-off of zero printed as 0."""
+    finite = [abs(float(v)) for v in values if _is_real(v) and math.isfinite(float(v))]
+    scale = max(finite, default=0.0)
+    return ["0" if _is_real(v) and v != 0 and abs(float(v)) <= ROUNDOFF * scale else fmt(v) for v in values]
+
+
+def _is_real(value: Any) -> bool:
+    return isinstance(value, float | np.floating) and not isinstance(value, bool)
 
 
 def fmt(value: Any) -> str:

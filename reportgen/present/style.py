@@ -75,3 +75,46 @@ def finish_axes(ax, xlim: tuple[float, float] | list[float] | None, legend: bool
 def dof_panels(n: int) -> list[int]:
     """The 0-based DoFs drawn one panel each: all up to MAX_PANELS, else five spread over the system."""
     return list(range(n)) if n <= MAX_PANELS else sorted({0, n // 4, n // 2, (3 * n) // 4, n - 1})
+
+
+LABEL_MARGIN = 0.05
+"""Fraction of the axes kept free of guide labels along each edge (so none is clipped)."""
+
+
+def label_guides(ax, guides: list[tuple[object, object, str]]) -> None:
+    """Label guide lines ``(x, y, text)`` inside the axes, each where it is farthest from the data.
+
+    Candidate places lie along each guide within the axes, ``LABEL_MARGIN`` from the edges; a place
+    is scored by its distance (in axes fractions) to the nearest point of the axes' other lines, and
+    places under the legend or an earlier label are excluded. Labels get a white box so the grid
+    does not cross them. Call after the data and the legend are drawn.
+    """
+    import numpy as np
+
+    to_axes = ax.transData + ax.transAxes.inverted()
+    data = [to_axes.transform(np.column_stack(line.get_data())) for line in ax.get_lines() if line.get_zorder() > 0]
+    points = np.vstack(data) if data else np.zeros((0, 2))
+    blocked = []
+    legend = ax.get_legend()
+    if legend is not None:
+        renderer = ax.figure.canvas.get_renderer()
+        box = legend.get_window_extent(renderer).transformed(ax.transAxes.inverted())
+        blocked.append((box.x0 - 0.06, box.y0 - 0.03, box.x1 + 0.06, box.y1 + 0.03))
+    for x, y, text in guides:
+        xs = np.geomspace(np.min(x), np.max(x), 400) if np.min(x) > 0 else np.linspace(np.min(x), np.max(x), 400)
+        ys = np.interp(np.log(xs), np.log(np.asarray(x)), np.asarray(y)) if np.min(x) > 0 else np.interp(xs, x, y)
+        cand = to_axes.transform(np.column_stack([xs, ys]))
+        ok = np.all((cand > LABEL_MARGIN) & (cand < 1 - LABEL_MARGIN), axis=1)
+        for x0, y0, x1, y1 in blocked:
+            ok &= ~((cand[:, 0] > x0) & (cand[:, 0] < x1) & (cand[:, 1] > y0) & (cand[:, 1] < y1))
+        if not np.any(ok):
+            continue
+        cand = cand[ok]
+        if points.size:
+            gap = np.min(np.hypot(cand[:, None, 0] - points[None, :, 0], cand[:, None, 1] - points[None, :, 1]), axis=1)
+        else:
+            gap = -np.abs(cand[:, 0] - 0.5)
+        px, py = cand[int(np.argmax(gap))]
+        ax.text(px, py, text, transform=ax.transAxes, fontsize=6, color="0.35", ha="center", va="center",
+                bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.9}, zorder=1)  # fmt: skip
+        blocked.append((px - 0.06, py - 0.025, px + 0.06, py + 0.025))

@@ -5,6 +5,8 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
+from reportgen.present.numbers import fmt_column
+
 _NUMERIC = re.compile(r"[−+-]?(\d[\d ,.]*)?(\.\d+)?([eE×][^ ]*)?( ?%)?|∞|yes|no")
 
 MAX_ROWS = 60
@@ -25,6 +27,8 @@ class ReportTable:
     caption : str
     header : list of str
     rows : list of list of str
+        Cells given as floats are formatted here, a column at a time (``fmt_column``: round-off of
+        zero is printed as 0).
     number : str
         ``<chapter>.<n>``, set when the report is numbered.
     anchor : str
@@ -40,6 +44,10 @@ class ReportTable:
     """Per column: whether it holds numbers (right-aligned in the report)."""
 
     def __post_init__(self) -> None:
+        if any(not isinstance(c, str) for row in self.rows for c in row):
+            width = max((len(row) for row in self.rows), default=0)
+            columns = [fmt_column([row[j] if j < len(row) else "" for row in self.rows]) for j in range(width)]
+            self.rows = [[columns[j][i] for j in range(len(row))] for i, row in enumerate(self.rows)]
         if not self.numeric:
             self.numeric = [
                 bool(column) and all(_looks_numeric(c) for c in column if c not in ("", "—"))

@@ -29,6 +29,27 @@ def template_dirs(override: Path | None) -> list[Path]:
     return ([override] if override is not None else []) + [default_templates_dir()]
 
 
+MATH_FONT = "fonts/STIXTwoMath-Regular.woff2"
+"""The math font the HTML report uses (STIX Two Math, SIL Open Font License), as OUT holds it."""
+MATH_FONT_FILES = (MATH_FONT, "fonts/OFL.txt")
+"""The font and its licence, copied beside index.html."""
+
+
+def math_font_files(dirs: list[Path]) -> dict[str, bytes]:
+    """The math font and its licence from the first template folder that has them ``html/<file>``.
+
+    STIX Two Math carries an OpenType MATH table, so a browser with no math font installed still
+    stretches radicals, brackets and fraction bars; it is subset to Latin, Greek, the mathematical
+    operators, arrows, delimiters and alphanumerics (245 kB).
+    """
+    files = {}
+    for rel in MATH_FONT_FILES:
+        found = next((d / "html" / rel for d in dirs if (d / "html" / rel).is_file()), None)
+        if found is not None:
+            files[rel] = found.read_bytes()
+    return files
+
+
 def _environment(dirs: list[Path], **options: object) -> jinja2.Environment:
     """The Jinja environment both reports share: strict undefined names, tidy whitespace."""
     return jinja2.Environment(

@@ -118,6 +118,8 @@ class ReportView:
     """The title as a CSS string, for the running header of printed pages."""
     links_to_files: bool = True
     """Whether files beside the report (the CSV data) are links (not in print: a PDF has no folder)."""
+    math_font_src: str = ""
+    """Where the HTML finds its math font (a file beside it, or the font embedded); '' for none."""
 
 
 def _flatten(prefix: str, value: Any, rows: list[tuple[str, str]]) -> None:
