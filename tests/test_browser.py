@@ -1,9 +1,10 @@
 """The report in a real browser: headless Chromium loads index.html offline with figures and equations.
 
-Chromium comes from Debian's packages (`make test` installs it when missing); without it the test is
-skipped with that reason. Screenshots are kept in test-artifacts/ for a person to look at: the first page, and an equation,
-a table and a figure each on a page of its own; the geometry of the equations is asserted (the
-shipped math font loaded, matrix brackets as tall as their matrix, radicals over their radicand).
+Chromium comes from Debian's packages (`make browser` installs it); without it the test is skipped
+with that reason. Screenshots are kept in test-artifacts/ for a person to look at: the first page,
+and an equation, a table and a figure each on a page of its own. The geometry of the equations is
+asserted: the shipped math font loaded, matrix brackets as tall as their matrix, radicals over
+their radicand.
 """
 
 import json
@@ -115,7 +116,8 @@ def _screenshots(out: Path, profile: Path) -> None:
         )
         shot = ARTIFACTS / f"browser-{name}.png"
         subprocess.run(
-            [BROWSER, *FLAGS, f"--user-data-dir={profile}", "--window-size=900,600", f"--screenshot={shot}", page.as_uri()],
+            [BROWSER, *FLAGS, f"--user-data-dir={profile}", "--window-size=900,600", f"--screenshot={shot}",
+             page.as_uri()],
             capture_output=True,
             timeout=120,
         )  # fmt: skip
