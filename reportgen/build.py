@@ -4,11 +4,10 @@ from __future__ import annotations
 
 import base64
 import dataclasses
-import multiprocessing
 import tempfile
-from collections.abc import Callable, Iterator
-from concurrent.futures import Executor, ProcessPoolExecutor, ThreadPoolExecutor
-from contextlib import contextmanager
+from collections.abc import Callable
+from concurrent.futures import Executor, ThreadPoolExecutor
+from contextlib import nullcontext
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -16,6 +15,7 @@ from typing import Any
 from reportgen import __version__
 from reportgen.analyses import ANALYSES, RunResult
 from reportgen.cache import Cache, NoCache
+from reportgen.engine import Engine, open_engine
 from reportgen.errors import Problem, StudyError
 from reportgen.incremental import BuildCache, case_files
 from reportgen.inputs import DataFiles
@@ -38,7 +38,7 @@ from reportgen.report.templates import (
     theory_dir,
 )
 from reportgen.report.view import build_view
-from reportgen.runner import Failure, SerialExecutor, compute_all, group_by_case, prepare_all, solve_run
+from reportgen.runner import Failure, compute_all, group_by_case, prepare_all, solve_run
 from reportgen.study import LoadedStudy, Run, load_study
 
 Progress = Callable[[str, int, int], None]
@@ -71,66 +71,6 @@ class BuildOutput:
 def data_files(loaded: LoadedStudy) -> set[Path]:
     """Every data file the study's runs name (already resolved against the study's folder)."""
     return {p for run in loaded.runs for p in case_files(run.case.model_dump())}
-
-
-WORKER_PRELOAD = ["reportgen.build", "reportgen.dynamics._kernels", "matplotlib.backends.backend_agg"]
-"""Modules the fork server imports once, so that every worker starts with them loaded (and the kernels compiled)."""
-
-
-@contextmanager
-def _engine(jobs: int, scheduler: str | None) -> Iterator[tuple[Executor, int]]:
-    """The executor runs and figures go to, and how many tasks to keep in flight on it.
-
-    With ``scheduler``, a Dask ``distributed`` cluster: its workers need reportgen installed but not
-    the study's data files, which this process reads and sends as the runs' prepared inputs.
-    """
-    if scheduler is None:
-        with _executor(jobs) as pool:
-            yield pool, 2 * jobs
-        return
-    try:
-        from distributed import Client
-    except ImportError:
-        raise StudyError(
-            [Problem("--scheduler", None, "", "needs Dask distributed: pip install 'reportgen[distributed]'")]
-        ) from None
-    try:
-        client = Client(scheduler, timeout="5s")
-    except OSError as exc:
-        raise StudyError([Problem("--scheduler", None, "", f"cannot reach {scheduler}: {exc}")]) from None
-    try:
-        threads = max(1, sum(client.nthreads().values()))
-        with client.get_executor(pure=False) as pool:
-            yield pool, 2 * threads
-    finally:
-        client.close()
-
-
-def _executor(jobs: int) -> Executor:
-    # forkserver: workers start from a clean process, not from a fork of one that already runs threads
-    # (BLAS, numba), which fork does not carry safely; the server preloads what every task needs
-    if jobs == 1:
-        return SerialExecutor()
-    context = multiprocessing.get_context("forkserver")
-    context.set_forkserver_preload(WORKER_PRELOAD)
-    pool = ProcessPoolExecutor(max_workers=jobs, mp_context=context)
-    for _ in range(jobs):  # start the workers now: their start-up overlaps reading and preparing the runs
-        pool.submit(_ready)
-    return pool
-
-
-def _ready() -> bool:
-    """Submitted to start a worker early: load the compiled kernels and the figure machinery once."""
-    import numpy as np
-
-    from reportgen.dynamics import linear_response, response_spectrum
-    from reportgen.present import figure_bytes
-
-    one = np.eye(1)
-    response_spectrum(np.zeros(8), 0.01, np.array([0.5]), np.array([0.05]))
-    linear_response(one, one, 0.1 * one, 0.01, 8, force=np.ones((8, 1)))
-    figure_bytes(lambda fig: fig.subplots().plot([0, 1], [0, 1], label="x"), "png", 10)
-    return True
 
 
 def _draw_all(
@@ -344,45 +284,63 @@ def build(
     cache: Cache | None = None,
     scheduler: str | None = None,
     pdf: bool = False,
+    engine: Engine | None = None,
 ) -> BuildOutput:
     """Build the report of a study into ``out`` (default ``build/<study stem>/``).
 
     With a ``cache``, runs and figures whose inputs have not changed are taken from it. With a
     ``scheduler`` (a Dask distributed address), runs and figures are computed on that cluster.
+    ``engine``, an :func:`reportgen.engine.open_engine` already started, stands for ``jobs`` and
+    ``scheduler`` (the command line starts the workers before it imports this module).
     """
-    loaded = load_study(study_path, limits)
-    out_dir = Path(out) if out is not None else Path("build") / Path(study_path).stem
-    check_replaceable(out_dir, [loaded.source.path, *data_files(loaded)])
-    versions = {**library_versions(), "reportgen code": code_digest()}
-    keys = BuildCache(cache or NoCache(), loaded, DataFiles(limits), versions, tuple(loaded.study.output.data))
-    wants_pdf = pdf or "pdf" in loaded.study.output.formats
-    report_key = keys.report_key(plan_figures(loaded), template_dirs(templates), wants_pdf)
-    pages = keys.cache.get("reports", report_key) if report_key is not None else None
-    html = "html" in loaded.study.output.formats
-    problems = _text_problems(loaded, templates) if pages is None else []  # cached pages were checked when made
-    if problems:
-        raise StudyError(problems)
-    with OutputFolder(out_dir, __version__) as folder, _engine(jobs, scheduler) as (executor, window):
-        results, book = _compute_and_write(loaded, executor, window, folder, keys, progress)
-        grouped = group_by_case(results)
-        plans, images = _draw_all(loaded, grouped, executor, keys, progress)
-        if pages is None:
-            pages = _report_files(loaded, grouped, plans, templates, wants_pdf)
-            if report_key is not None:
-                keys.cache.put("reports", report_key, pages)
-        assets = {**images, **math_font_files(template_dirs(templates))}
-        written = {
-            k: v for k, v in _pages(loaded, pages, assets).items() if k == "report.md" or (html and k == "index.html")
-        }
-        fonts = {k: v for k, v in assets.items() if k.startswith("fonts/")}
-        beside = {**_figure_files(loaded, images), **(fonts if html and not loaded.study.output.self_contained else {})}
-        for rel, content in {**written, **beside}.items():
-            folder.write(rel, content)
-        if wants_pdf:
-            folder.write("report.pdf", _pdf(loaded, pages, assets))
-        _finish_data(loaded, results, plans, book, folder)
+    # the workers start first: their start-up (imports, compiled kernels) overlaps reading the study
+    with nullcontext(engine) if engine is not None else open_engine(jobs, scheduler) as (executor, window):
+        loaded = load_study(study_path, limits)
+        out_dir = Path(out) if out is not None else Path("build") / Path(study_path).stem
+        check_replaceable(out_dir, [loaded.source.path, *data_files(loaded)])
+        versions = {**library_versions(), "reportgen code": code_digest()}
+        keys = BuildCache(cache or NoCache(), loaded, DataFiles(limits), versions, tuple(loaded.study.output.data))
+        wants_pdf = pdf or "pdf" in loaded.study.output.formats
+        report_key = keys.report_key(plan_figures(loaded), template_dirs(templates), wants_pdf)
+        pages = keys.cache.get("reports", report_key) if report_key is not None else None
+        problems = _text_problems(loaded, templates) if pages is None else []  # cached pages were checked when made
+        if problems:
+            raise StudyError(problems)
+        with OutputFolder(out_dir, __version__) as folder:
+            results, book = _compute_and_write(loaded, executor, window, folder, keys, progress)
+            grouped = group_by_case(results)
+            plans, images = _draw_all(loaded, grouped, executor, keys, progress)
+            if pages is None:
+                pages = _report_files(loaded, grouped, plans, templates, wants_pdf)
+                if report_key is not None:
+                    keys.cache.put("reports", report_key, pages)
+            _write_report(loaded, folder, pages, images, template_dirs(templates), wants_pdf)
+            _finish_data(loaded, results, plans, book, folder)
     failed = _failed_checks(results)
     return BuildOutput(out_dir, len(results), len(plans), failed, keys.computed_runs, keys.drawn_figures)
+
+
+def _write_report(
+    loaded: LoadedStudy,
+    folder: OutputFolder,
+    pages: dict[str, bytes],
+    images: dict[str, bytes],
+    dirs: list[Path],
+    pdf: bool,
+) -> None:
+    """index.html and report.md as asked, the figures and the math font beside them, report.pdf if asked."""
+    output = loaded.study.output
+    html = "html" in output.formats
+    assets = {**images, **math_font_files(dirs)}
+    written = {
+        k: v for k, v in _pages(loaded, pages, assets).items() if k == "report.md" or (html and k == "index.html")
+    }
+    fonts = {k: v for k, v in assets.items() if k.startswith("fonts/")}
+    beside = {**_figure_files(loaded, images), **(fonts if html and not output.self_contained else {})}
+    for rel, content in {**written, **beside}.items():
+        folder.write(rel, content)
+    if pdf:
+        folder.write("report.pdf", _pdf(loaded, pages, assets))
 
 
 def _text_problems(loaded: LoadedStudy, templates: Path | None) -> list[Problem]:

@@ -139,20 +139,22 @@ def _cache_command(args: argparse.Namespace) -> int:
 
 
 def _build(args: argparse.Namespace, limits: Limits, progress: _Progress) -> int:
-    from reportgen.build import build
+    from reportgen.engine import open_engine
 
     cache = NoCache() if args.no_cache else Cache(args.cache or default_cache_dir())
-    result = build(
-        args.study,
-        args.out,
-        jobs=args.jobs,
-        templates=args.templates,
-        progress=progress,
-        limits=limits,
-        cache=cache,
-        scheduler=args.scheduler,
-        pdf=args.pdf,
-    )
+    with open_engine(args.jobs, args.scheduler) as engine:  # workers start while the rest is imported
+        from reportgen.build import build
+
+        result = build(
+            args.study,
+            args.out,
+            templates=args.templates,
+            progress=progress,
+            limits=limits,
+            cache=cache,
+            pdf=args.pdf,
+            engine=engine,
+        )
     progress.close()
     if not args.quiet:
         runs, figures = result.runs - result.computed_runs, result.figures - result.drawn_figures

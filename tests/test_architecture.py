@@ -19,6 +19,7 @@ LAYERS = [
     "output",
     "cache",
     "incremental",
+    "engine",
     "build",
     "cli",
     "__main__",
