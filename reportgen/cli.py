@@ -15,6 +15,7 @@ from pathlib import Path
 
 from reportgen import __version__
 from reportgen.cache import Cache, NoCache, default_cache_dir
+from reportgen.engine import Engine
 from reportgen.errors import StudyError
 from reportgen.limits import DEFAULT, Limits
 
@@ -57,6 +58,9 @@ def _parser() -> argparse.ArgumentParser:
         help="compute on a Dask distributed cluster (pip install 'reportgen[distributed]')",
     )
     b.add_argument("--pdf", action="store_true", help="also write report.pdf (as output.formats: [pdf])")
+    b.add_argument(
+        "--watch", action="store_true", help="build, then build again whenever the study or a file it reads changes"
+    )
     c = sub.add_parser("cache", help="show or clear the cache of runs and figures")
     c.add_argument("action", choices=["info", "clear"])
     c.add_argument("--cache", type=Path, default=None, metavar="DIR", help="the cache folder (default: the user cache)")
@@ -141,20 +145,46 @@ def _cache_command(args: argparse.Namespace) -> int:
 def _build(args: argparse.Namespace, limits: Limits, progress: _Progress) -> int:
     from reportgen.engine import open_engine
 
-    cache = NoCache() if args.no_cache else Cache(args.cache or default_cache_dir())
     with open_engine(args.jobs, args.scheduler) as engine:  # workers start while the rest is imported
-        from reportgen.build import build
+        if not args.watch:
+            return _build_once(args, limits, progress, engine)
+        from reportgen.watch import watch, watched_files
 
-        result = build(
-            args.study,
-            args.out,
-            templates=args.templates,
-            progress=progress,
-            limits=limits,
-            cache=cache,
-            pdf=args.pdf,
-            engine=engine,
-        )
+        def rebuild() -> None:
+            try:
+                _build_once(args, limits, progress, engine)
+            except StudyError as exc:  # reported, and the watch goes on: the next save may fix it
+                progress.close()
+                print(exc.report(), file=sys.stderr)
+            except OSError as exc:
+                progress.close()
+                print(_os_error(exc), file=sys.stderr)
+            print(f"watching {args.study} and the files it reads (Ctrl-C stops)", file=sys.stderr)
+
+        try:
+            watch(rebuild, lambda: watched_files(args.study, limits))
+        except KeyboardInterrupt:
+            progress.close()
+            print("stopped watching", file=sys.stderr)
+            return 130
+    return 0
+
+
+def _build_once(args: argparse.Namespace, limits: Limits, progress: _Progress, engine: Engine) -> int:
+    """One build on a started engine; prints what it wrote and any failed checks; the exit status."""
+    from reportgen.build import build
+
+    cache = NoCache() if args.no_cache else Cache(args.cache or default_cache_dir())
+    result = build(
+        args.study,
+        args.out,
+        templates=args.templates,
+        progress=progress,
+        limits=limits,
+        cache=cache,
+        pdf=args.pdf,
+        engine=engine,
+    )
     progress.close()
     if not args.quiet:
         runs, figures = result.runs - result.computed_runs, result.figures - result.drawn_figures

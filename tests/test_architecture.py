@@ -21,6 +21,7 @@ LAYERS = [
     "incremental",
     "engine",
     "build",
+    "watch",
     "cli",
     "__main__",
 ]
