@@ -7,7 +7,10 @@ the math converted to MathML at build time by latex2mathml, so the HTML needs ne
 JavaScript nor a network. Display equations are numbered ``(chapter.n)``.
 
 Cross-references ``@fig:case-id``, ``@fig:case-id:n``, ``@sec:case-id`` and
-``@tab:case-id`` become links to the numbered figure, section or table.
+``@tab:case-id`` become links to the numbered figure, section or table. A display equation
+labelled ``$$ ... $$ (name)`` is cited as ``@eq:name``, "Equation (2.1)"; since an equation may be
+cited before it is numbered, the citation is a marker until the whole page is rendered and
+:func:`resolve_equations` writes the numbers in.
 """
 
 from __future__ import annotations
@@ -22,6 +25,11 @@ from markdown_it import MarkdownIt
 from mdit_py_plugins.dollarmath import dollarmath_plugin
 
 REFERENCE = re.compile(r"@(fig|sec|tab):([a-z0-9]+(?:-[a-z0-9]+)*)(?::(\d+))?")
+EQUATION_REFERENCE = re.compile(r"@eq:([a-z0-9]+(?:-[a-z0-9]+)*)")
+_LABEL = re.compile(r"[a-z0-9]+(?:-[a-z0-9]+)*")
+_LABEL_SUFFIX = re.compile(r"\$\$[ \t]*\([a-z0-9-]+\)")
+_EQUATION_MARK = re.compile("\u2063eq:([a-z0-9-]+)\u2063")
+"""An equation citation until the page is rendered (U+2063, invisible separator, around the label)."""
 # a URL that names a scheme (https:, javascript:, data:) or a host (//host): not allowed in an offline report
 _REMOTE = re.compile(r"\s*<?\s*([a-zA-Z][a-zA-Z0-9+.\-]*:|[\\/]{2})")
 _URL_ATTRIBUTE = re.compile(r"""\s(?:href|xlink:href|src|action|on[a-z]+)\s*=\s*("[^"]*"|'[^']*')""", re.IGNORECASE)
@@ -92,15 +100,41 @@ class MarkdownRenderer:
 
     targets: Mapping[tuple[str, str, int], Target] = field(default_factory=dict)
     chapter: str = ""
+    equations: dict[str, str] = field(default_factory=dict)
+    """Labelled display equations rendered so far: label -> number (``2.1``)."""
     _equations: dict[str, int] = field(default_factory=dict)
+    _last: str = ""
 
     def __post_init__(self) -> None:
         self._md = (
             MarkdownIt("commonmark", {"html": False, "typographer": False})
             .enable("table")
-            .use(dollarmath_plugin, renderer=self._math, allow_digits=False, allow_labels=False)
+            .use(
+                dollarmath_plugin,
+                renderer=self._math,
+                allow_digits=False,
+                allow_labels=True,
+                label_normalizer=self._anchor,
+                label_renderer=self._label,
+            )
         )
         self._md.validateLink = local_url
+
+    @staticmethod
+    def _anchor(label: str) -> str:
+        """The HTML id of a labelled equation, ``eq-<label>``; a label is a slug [a-z0-9-]."""
+        label = label.strip()
+        if not _LABEL.fullmatch(label):
+            raise MarkupError(f"equation label ({label}) must be lowercase letters, digits and hyphens")
+        return f"eq-{label}"
+
+    def _label(self, anchor: str) -> str:
+        """Record the number of the equation just rendered under its label (nothing is shown)."""
+        label = anchor.removeprefix("eq-")
+        if label in self.equations:
+            raise MarkupError(f"equation label ({label}) is used twice")
+        self.equations[label] = self._last
+        return ""
 
     def _math(self, latex: str, options: dict[str, object]) -> str:
         display = bool(options.get("display_mode"))
@@ -113,6 +147,7 @@ class MarkdownRenderer:
         n = self._equations.get(self.chapter, 0) + 1
         self._equations[self.chapter] = n
         number = f"{self.chapter}.{n}" if self.chapter else str(n)
+        self._last = number
         return f'{mathml}<span class="eqno">({number})</span>'
 
     def resolve(self, text: str, link: str = "md") -> str:
@@ -126,7 +161,7 @@ class MarkdownRenderer:
                 raise MarkupError(f"cross-reference {match.group(0)} names no {what} of the report")
             return f"[{target.label}](#{target.anchor})"
 
-        return REFERENCE.sub(sub, text)
+        return EQUATION_REFERENCE.sub(lambda m: f"\u2063eq:{m.group(1)}\u2063", REFERENCE.sub(sub, text))
 
     def to_html(self, text: str | None) -> str:
         """Markdown (with math and cross-references) as an HTML fragment."""
@@ -138,12 +173,28 @@ class MarkdownRenderer:
         """Markdown with cross-references resolved (math stays ``$...$`` for GitHub)."""
         if not text:
             return ""
-        return safe_markdown(self.resolve(text)).strip() + "\n"
+        return _LABEL_SUFFIX.sub("$$", safe_markdown(self.resolve(text))).strip() + "\n"
 
     @staticmethod
     def latex_html(latex: str, display: bool = True) -> str:
         """One LaTeX formula as MathML."""
         return safe_mathml(latex_to_mathml(latex, display="block" if display else "inline"))
+
+
+def cited_equations(text: str | None) -> list[str]:
+    """The equation labels a text cites with ``@eq:``."""
+    return EQUATION_REFERENCE.findall(text or "")
+
+
+def resolve_equations(page: str, equations: Mapping[str, str], markdown: bool = False) -> str:
+    """Write the numbers of cited equations into a rendered page: "Equation (2.1)", a link in HTML."""
+
+    def sub(match: re.Match[str]) -> str:
+        label = match.group(1)
+        text = f"Equation ({equations[label]})"
+        return text if markdown else f'<a href="#eq-{label}">{text}</a>'
+
+    return _EQUATION_MARK.sub(sub, page)
 
 
 def escape_markdown(text: object) -> str:

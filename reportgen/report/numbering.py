@@ -14,7 +14,7 @@ from pathlib import Path
 from reportgen.analyses import ANALYSES
 from reportgen.errors import Problem
 from reportgen.report.figures import FigurePlan
-from reportgen.report.markup import MarkdownRenderer, MarkupError, Target
+from reportgen.report.markup import MarkdownRenderer, MarkupError, Target, cited_equations
 from reportgen.study import LoadedStudy
 from reportgen.study.document import Chapter
 from reportgen.study.source import PathKey
@@ -114,10 +114,21 @@ def markup_problems(loaded: LoadedStudy, numbering: Numbering, theory_dirs: list
             renderer.to_html(text)
         except MarkupError as exc:
             problems.append(loaded.source.problem(where, str(exc)))
+    topics = {}
     for topic in sorted({t for topics in numbering.theory_by_chapter for t in topics}):
         path = topic_path(theory_dirs, topic)
+        topics[path] = path.read_text(encoding="utf-8")
         try:
-            renderer.to_html(path.read_text(encoding="utf-8"))
+            renderer.to_html(topics[path])
         except MarkupError as exc:
             problems.append(Problem(str(path), None, "", str(exc)))
+    # equations may be cited before they are numbered: the labels are checked once all are known
+    for where, text in study_texts(loaded):
+        for label in cited_equations(text):
+            if label not in renderer.equations:
+                problems.append(loaded.source.problem(where, f"cross-reference @eq:{label} names no labelled equation"))
+    for path, text in topics.items():
+        for label in cited_equations(text):
+            if label not in renderer.equations:
+                problems.append(Problem(str(path), None, "", f"cross-reference @eq:{label} names no labelled equation"))
     return problems

@@ -13,7 +13,7 @@ from pathlib import Path
 import jinja2
 from markupsafe import Markup as SafeHtml
 
-from reportgen.report.markup import escape_markdown
+from reportgen.report.markup import escape_markdown, resolve_equations
 from reportgen.report.view import ReportView
 
 
@@ -79,7 +79,7 @@ def render_html(view: ReportView, dirs: list[Path]) -> str:
     """``index.html`` of the report."""
     env = _environment(dirs, autoescape=True)
     env.filters["safe_html"] = SafeHtml
-    return env.get_template("html/index.html.j2").render(report=view)
+    return resolve_equations(env.get_template("html/index.html.j2").render(report=view), view.equations)
 
 
 def render_markdown(view: ReportView, dirs: list[Path]) -> str:
@@ -87,4 +87,5 @@ def render_markdown(view: ReportView, dirs: list[Path]) -> str:
     env = _environment(dirs, autoescape=False, finalize=_md_finalize)
     env.filters["raw"] = SafeHtml
     env.filters["cell"] = lambda v: SafeHtml(escape_markdown(v).replace("\n", " "))
-    return env.get_template("markdown/report.md.j2").render(report=view)
+    page = env.get_template("markdown/report.md.j2").render(report=view)
+    return resolve_equations(page, view.equations, markdown=True)

@@ -7,7 +7,7 @@ templates only lay them out.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -120,6 +120,8 @@ class ReportView:
     """Whether files beside the report (the CSV data) are links (not in print: a PDF has no folder)."""
     math_font_src: str = ""
     """Where the HTML finds its math font (a file beside it, or the font embedded); '' for none."""
+    equations: dict[str, str] = field(default_factory=dict)
+    """Number of each labelled display equation (``label -> 2.1``), for the ``@eq:`` citations."""
 
 
 def _flatten(prefix: str, value: Any, rows: list[tuple[str, str]]) -> None:
@@ -289,4 +291,5 @@ def build_view(
         references=list(study.references),
         appendices=appendices,
         print_title_css=css_string(study.title),
+        equations=dict(markup.equations),
     )

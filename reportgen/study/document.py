@@ -95,7 +95,7 @@ class Appendix(StudyModel):
     title: str
     """Appendix title."""
     body: str
-    """Markdown; may cite figures and sections with @fig:case-id, @fig:case-id:n, @sec:case-id."""
+    """Markdown; may cite figures, sections and equations with @fig:case-id, @fig:case-id:n, @sec:case-id, @eq:name."""
 
 
 @dataclass(frozen=True)

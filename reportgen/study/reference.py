@@ -87,8 +87,10 @@ must be unique across the study.
 
 **Text** (`abstract`, `intro`, `description`, `closing`, `conclusions`, appendix bodies) is
 Markdown with `$...$` and `$$...$$` LaTeX math and cross-references `@fig:case-id`,
-`@fig:case-id:n`, `@sec:case-id`, `@tab:case-id`, `@tab:case-id:n`. Raw HTML is shown as text;
-links and images may point only to files beside the report or to `#` anchors.
+`@fig:case-id:n`, `@sec:case-id`, `@tab:case-id`, `@tab:case-id:n`. Display equations are numbered
+per chapter; one labelled `$$ ... $$ (name)` is cited as `@eq:name` ("Equation (2.1)", anywhere in the
+study). Raw HTML is shown as text; links and images may point only to files beside the report or to
+`#` anchors.
 """
 
 
