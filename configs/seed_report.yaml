@@ -385,6 +385,7 @@ references:
   - "Nigam, N. C. and Jennings, P. C. Calculation of response spectra from strong-motion earthquake records. Bulletin of the Seismological Society of America 59(2), 909-922, 1969."
   - "Van Loan, C. F. Computing integrals involving the matrix exponential. IEEE Transactions on Automatic Control 23(3), 395-404, 1978."
   - "Caughey, T. K. and O'Kelly, M. E. J. Classical normal modes in damped linear dynamic systems. Journal of Applied Mechanics 32, 583-588, 1965."
+  - "Veletsos, A. S. and Ventura, C. E. Modal analysis of non-classically damped linear systems. Earthquake Engineering and Structural Dynamics 14, 217-243, 1986."
   - "PEER NGA Strong Motion Database: Kobe, Japan, 1995-01-16, station Nishi-Akashi, component 090 (NIS090.AT2)."
 appendices:
   - title: Correspondence with the original figures

@@ -161,7 +161,7 @@ class ModalAnalysis(Analysis):
             ModalDetail(system, curve),
             modal=ModalSummary.of(system),
             system_data=system_data(system),
-            method="generalised eigenproblem K φ = ω² M φ (scipy.linalg.eigh), mass-normalised shapes",
+            method="generalised eigenproblem K φ = ω² M φ, symmetric eigensolver, mass-normalised shapes",
             notes=system.notes,
         )
 
