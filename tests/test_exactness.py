@@ -225,3 +225,11 @@ def test_sawtooth_shock_spectrum_takes_the_first_and_largest_lobe():
     first = int(np.argmax(np.abs(u) >= (1 - 1e-7) * top))  # undamped: the free vibration repeats its peak
     assert spec.peak_ratio[0] == pytest.approx(top, rel=1e-9)
     assert spec.peak_time_ratio[0] == pytest.approx(t[first] / td, abs=1e-3)  # was 1.30, a later lobe
+
+
+def test_a_formula_with_a_jump_off_the_grid_says_it_stopped_short_of_the_target(tmp_path):
+    run, data = _build_case(tmp_path, '{loads: {2: {type: expression, expr: "heaviside(t - 0.503)"}}}', end=2.0)
+    u, _ = _dop853(M2, K2, C2, lambda s: np.array([0.0, float(s >= 0.503)]), data[:, 0], [0.503])
+    assert "the most sub-steps taken" in run["method"]
+    estimate = float(run["method"].split("estimated error ")[1].split(" ")[0])
+    assert _off(data[:, 1:3], u) <= 2 * estimate  # the stated estimate is honest

@@ -21,7 +21,7 @@ from reportgen.study import TimeGrid
 
 TOLERANCE = 1e-8
 """Estimated error of u, v and a, relative to each one's peak, that sub-sampling a curved load aims for."""
-MAX_SUBSTEPS = 4096
+MAX_SUBSTEPS = 1024
 """Most sub-steps per grid step for a curved load (also bounded by the limits on samples per run)."""
 
 
@@ -48,7 +48,12 @@ class SteppedSolution:
             return ""
         if not np.isfinite(self.error):
             return "; the curved load taken linear between the grid's samples (the limits allow no sub-steps)"
-        reached = "" if self.error <= TOLERANCE else f" (the most the limits allow; the target is {TOLERANCE:g})"
+        reached = (
+            ""
+            if self.error <= TOLERANCE
+            else f" (the most sub-steps taken; the target is {TOLERANCE:g}: a load with jumps or kinks at times "
+            "off the grid converges slowly, and is exact given as a table or as step and ramp loads)"
+        )
         return (
             f"; the curved load sampled {self.substeps}× per step, estimated error {self.error:.1e} of the peak"
             + reached
