@@ -11,7 +11,7 @@ from reportgen.analyses.base import Analysis, ModalSummary, RunResult, system_da
 from reportgen.dynamics import FrequencyResponse, frequency_response
 from reportgen.inputs import DataFiles
 from reportgen.model import SystemModel, case_system
-from reportgen.present import ReportTable, fmt
+from reportgen.present import ReportTable, fmt, place_legend
 from reportgen.study import FrequencyResponseCase, Run, Study
 from reportgen.study.document import Units
 
@@ -83,7 +83,7 @@ def _draw_amplification(fig: Figure, case, results: list[RunResult[FrequencyResp
     ax2.set_ylim(0, 180)
     ax2.set_yticks([0, 45, 90, 135, 180])
     ax2.set_xlabel("Frequency ratio ω/ω_n [-]")
-    ax1.legend(loc="best")
+    place_legend(ax1)
 
 
 class FrequencyResponseAnalysis(Analysis):

@@ -11,7 +11,7 @@ from reportgen.analyses.base import Analysis, ModalSummary, RunResult, system_da
 from reportgen.dynamics import rayleigh_zeta
 from reportgen.inputs import DataFiles
 from reportgen.model import SystemModel, case_system
-from reportgen.present import ReportTable, fmt
+from reportgen.present import ReportTable, fmt, place_legend
 from reportgen.present.numbers import times_ten
 from reportgen.study import ModalCase, Run, Study
 from reportgen.study.document import Units
@@ -117,7 +117,7 @@ def _draw_rayleigh(fig: Figure, case, results: list[RunResult[ModalDetail]], uni
     ax.set_xlabel(f"Circular frequency ω [rad/{units.time}]")
     ax.set_ylabel("Damping ratio ζ [-]")
     ax.set_ylim(0, min(1.0, 2.5 * float(np.nanmax(system.modal_zeta)) + 0.01))
-    ax.legend(loc="best")
+    place_legend(ax)
 
 
 class ModalAnalysis(Analysis):

@@ -12,7 +12,7 @@ from reportgen.analyses.frequency_response import zeta_label
 from reportgen.dynamics import ResponseSpectrum, response_spectrum
 from reportgen.inputs import DataFiles
 from reportgen.model import GroundMotion, read_ground_record
-from reportgen.present import ReportTable, axis_labels, finish_axes, fmt, label_guides
+from reportgen.present import ReportTable, axis_labels, finish_axes, fmt, label_guides, place_legend
 from reportgen.study import ResponseSpectrumCase, Run, Study
 from reportgen.study.document import Units
 
@@ -100,7 +100,7 @@ def _draw_spectrum(fig: Figure, case, results: list[RunResult[ResponseSpectrumDe
         axes[2, col].set_xlabel(f"Period T [{time}]")
     axes[0, 1].set_title("logarithmic axes")
     axes[0, 0].set_title("linear axes")
-    axes[0, 0].legend(loc="best")
+    place_legend(axes[0, 0])
 
 
 def _draw_tripartite(fig: Figure, case, results: list[RunResult[ResponseSpectrumDetail]], units: Units) -> None:
@@ -126,7 +126,7 @@ def _draw_tripartite(fig: Figure, case, results: list[RunResult[ResponseSpectrum
     ax.set_xlabel(f"Period T [{units.time}]")
     ax.set_ylabel(f"Pseudo-velocity PSv [{units.length}/{units.time}]")
     ax.set_title(f"Guides: Sd [{units.length}] solid, PSa [{units.length}/{units.time}²] dashed", loc="left")
-    ax.legend(loc="best")
+    place_legend(ax)
     label_guides(ax, guides)
 
 

@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from reportgen.present import axis_labels, dof_panels, finish_axes
+from reportgen.present import axis_labels, dof_panels, finish_axes, place_legend
 from reportgen.study.document import Units
 
 if TYPE_CHECKING:
@@ -123,7 +123,7 @@ def _draw_phase(fig: Figure, case, results: Results, units: Units) -> None:
         ax.set_xlabel(lab["u"] if n == 1 else f"u{j + 1}")
         ax.set_ylabel(lab["v"] if n == 1 else f"v{j + 1}")
         if ax is axes[0] and len(results) > 1:
-            ax.legend(loc="best")
+            place_legend(ax)
 
 
 def _per_run_panels(fig: Figure, case, results: Results, units: Units, ylabel: str, draw: Callable) -> None:

@@ -6,7 +6,23 @@ share one look.
 """
 
 from reportgen.present.numbers import fmt
-from reportgen.present.style import axis_labels, dof_panels, figure_bytes, finish_axes, label_guides
+from reportgen.present.style import (
+    axis_labels,
+    dof_panels,
+    figure_bytes,
+    finish_axes,
+    label_guides,
+    place_legend,
+)
 from reportgen.present.table import ReportTable
 
-__all__ = ["ReportTable", "axis_labels", "dof_panels", "figure_bytes", "finish_axes", "fmt", "label_guides"]
+__all__ = [
+    "ReportTable",
+    "axis_labels",
+    "dof_panels",
+    "figure_bytes",
+    "finish_axes",
+    "fmt",
+    "label_guides",
+    "place_legend",
+]

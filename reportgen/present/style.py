@@ -65,11 +65,61 @@ def axis_labels(units: Units) -> dict[str, str]:
 
 
 def finish_axes(ax, xlim: tuple[float, float] | list[float] | None, legend: bool) -> None:
-    """Apply the case's zoom and show a legend when the axes has labelled lines."""
+    """Apply the case's zoom and show a legend when the axes has labelled lines (:func:`place_legend`)."""
     if xlim is not None:
         ax.set_xlim(*xlim)
-    if legend and ax.get_legend_handles_labels()[0]:
-        ax.legend(loc="best")
+    if legend:
+        place_legend(ax)
+
+
+LEGEND_PLACES = ("upper right", "upper left", "lower left", "lower right", "center right", "center left",
+                 "upper center", "lower center")  # fmt: skip
+"""Places inside the axes a legend may take, in order of preference."""
+
+
+def place_legend(ax) -> None:
+    """The axes' legend where it covers no data: the first free place inside, else outside to the right.
+
+    No legend when there is nothing to tell: no labelled line, or a single line whose label is
+    already the axes' title. Call after the data are drawn (and the limits set).
+    """
+    import numpy as np
+
+    handles, labels = ax.get_legend_handles_labels()
+    titles = {ax.get_title(loc) for loc in ("left", "center", "right")}
+    if not handles or (len(labels) == 1 and labels[0] in titles):
+        return
+    ax.get_xlim(), ax.get_ylim()  # bring the autoscaled limits up to date: the pixel positions depend on them
+    legend = ax.legend(loc="upper right")
+    size = legend.get_window_extent()
+    legend.remove()
+    curves = [_densified(line) for line in ax.get_lines() if line.get_zorder() > 0]  # guide lines aside
+    points = np.vstack(curves) if curves else np.zeros((0, 2))
+    frame = ax.get_window_extent()
+    pad = 0.5 * legend.get_texts()[0].get_fontsize() * ax.figure.dpi / 72.0  # borderaxespad, in pixels
+    for place in LEGEND_PLACES:
+        x0 = {"left": frame.x0 + pad, "right": frame.x1 - pad - size.width}.get(
+            place.split()[-1], (frame.x0 + frame.x1 - size.width) / 2
+        )
+        y0 = {"upper": frame.y1 - pad - size.height, "lower": frame.y0 + pad}.get(
+            place.split()[0], (frame.y0 + frame.y1 - size.height) / 2
+        )
+        inside = (points[:, 0] > x0) & (points[:, 0] < x0 + size.width)
+        inside &= (points[:, 1] > y0) & (points[:, 1] < y0 + size.height)
+        if not np.any(inside):
+            ax.legend(loc=place)
+            return
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
+
+
+def _densified(line):
+    """A line's points in pixels, with points along each segment (a steep one crosses a box between vertices)."""
+    import numpy as np
+
+    xy = line.get_transform().transform(np.column_stack(line.get_data()).astype(float))
+    if xy.shape[0] < 2:
+        return xy
+    return np.vstack([xy[:-1] + f * (xy[1:] - xy[:-1]) for f in np.linspace(0.0, 1.0, 9)])
 
 
 def dof_panels(n: int) -> list[int]:
@@ -97,8 +147,7 @@ def label_guides(ax, guides: list[tuple[object, object, str]]) -> None:
     blocked = []
     legend = ax.get_legend()
     if legend is not None:
-        renderer = ax.figure.canvas.get_renderer()
-        box = legend.get_window_extent(renderer).transformed(ax.transAxes.inverted())
+        box = legend.get_window_extent().transformed(ax.transAxes.inverted())
         blocked.append((box.x0 - 0.06, box.y0 - 0.03, box.x1 + 0.06, box.y1 + 0.03))
     for x, y, text in guides:
         xs = np.geomspace(np.min(x), np.max(x), 400) if np.min(x) > 0 else np.linspace(np.min(x), np.max(x), 400)
