@@ -30,9 +30,17 @@ def rigid_body_modes(M: FloatArray, K: FloatArray, lam: FloatArray, vec: FloatAr
     only to about ``eps lambda_max``, is recognised.
     """
     n = M.shape[0]
-    residual = np.abs(lam) * np.linalg.norm(M @ vec, axis=0)
-    rounding = RIGID_BODY_ROUNDING * n * np.finfo(float).eps * np.linalg.norm(np.abs(K) @ np.abs(vec), axis=0)
-    return residual <= rounding
+    tol = RIGID_BODY_ROUNDING * n * np.finfo(float).eps
+    # only eigenvalues below the bound's largest possible value, tol ||K||_F / sigma_min(M), can qualify
+    diagonal = np.count_nonzero(M - np.diag(np.diag(M))) == 0
+    sigma_min = float(np.min(np.abs(np.diag(M)) if diagonal else np.abs(np.linalg.eigvalsh(M))))
+    rigid = np.zeros(lam.shape, dtype=bool)
+    cand = np.flatnonzero(np.abs(lam) * sigma_min <= tol * np.linalg.norm(K))
+    if cand.size:
+        v = vec[:, cand]
+        residual = np.abs(lam[cand]) * np.linalg.norm(M @ v, axis=0)
+        rigid[cand] = residual <= tol * np.linalg.norm(np.abs(K) @ np.abs(v), axis=0)
+    return rigid
 
 
 def _linalg():
